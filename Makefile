@@ -1,0 +1,42 @@
+# gearcrack developer/CI entry points (GNU make).
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := study
+MAKEFLAGS += --no-builtin-rules
+
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+# Run tools from the venv, and let child processes (snakemake script jobs) find its python.
+VENV_PATH := PATH="$(CURDIR)/$(BIN):$$PATH"
+
+.PHONY: study test lint bench references clean-results
+
+# Environment stamp: (re)install only when the lock or the project metadata change.
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || python3 -m venv $(VENV)
+	$(BIN)/pip install -r requirements.lock
+	$(BIN)/pip install --no-deps -e .
+	touch $@
+
+study: $(STAMP)
+	$(VENV_PATH) $(BIN)/snakemake -j2
+
+test: $(STAMP)
+	$(MAKE) lint
+	$(VENV_PATH) $(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(VENV_PATH) $(BIN)/ruff check .
+	$(VENV_PATH) $(BIN)/ruff format --check .
+	$(VENV_PATH) $(BIN)/snakefmt --check Snakefile workflow/
+	$(VENV_PATH) $(BIN)/snakemake --lint
+
+bench: $(STAMP)
+	$(VENV_PATH) $(BIN)/python benchmarks/run.py
+
+references: $(STAMP)
+	$(VENV_PATH) $(BIN)/python tests/regen_references.py
+
+clean-results:
+	rm -rf results/

@@ -1,0 +1,16 @@
+# gearcrack: simulate a spur gearbox whose pinion grows a tooth-root crack and find which
+# vibration indicators detect it earliest (S. Wu, U. Alberta thesis).  Run: snakemake -j2
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/stiffness.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_targets(),

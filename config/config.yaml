@@ -1,0 +1,30 @@
+# gearcrack workflow configuration.
+# `studies` lists what `snakemake -j2` builds; each name is a key of `study_settings`.
+# Build one study only:  snakemake -j2 --config 'studies=[thesis]'
+studies: [thesis]
+
+study_settings:
+  thesis:
+    # Tables 3.1 and 4.1 of the thesis.
+    gearbox: config/gearboxes/thesis.yaml
+
+    crack:
+      angle_deg: 45  # nu, crack against the tooth centre line (section 3.2)
+      q1_step_m: 1.0e-4  # 0.1 mm steps of q1 up to q1_max (eq 3.26)
+      q2_step_m: 1.0e-4  # then 0.1 mm steps of q2 ...
+      q2_max_fraction: 0.6  # ... up to 60 % of q1_max: 80 % of the full crack (section 3.2)
+      # Extra levels (percent of the full crack 2 q1_max) for the frequency-domain FGP
+      # baseline of section 5.3.
+      extra_levels_percent: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+      # Cracks of Table 3.2 drawn in Figures 3.7 and 3.12, [q1, q2] in m; where q2 > 0 the
+      # crack runs to the centre line first (q1 = q1_max).
+      sample_cracks_m: [[1.4e-3, 0], [3.1e-3, 0], [3.9e-3, 1.1e-3], [3.9e-3, 2.4e-3]]
+      cracked_tooth: 9  # pinion tooth carrying the crack; tooth i enters mesh at 2 pi i / N1
+
+    stiffness:
+      samples_per_mesh: 200  # pinion-angle samples per mesh period (3800 per revolution)
+      quadrature_nodes: 48  # Gauss-Legendre nodes per sub-interval (converged to 1e-5)
+      # Case 4 of the printed model lets the cracked section reach zero thickness; 0 keeps
+      # that (the cracked tooth then carries nothing near its tip), > 0 floors the section
+      # at this fraction of the healthy one.
+      min_section_fraction: 0.0

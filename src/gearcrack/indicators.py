@@ -1,0 +1,623 @@
+"""Condition indicators of gear vibration (thesis sections 2.2.1-2.2.2 and chapter 5).
+
+Time-domain indicators reduce the ``axis`` (default: the last, time) of an array and return an
+array over the remaining axes, so an ``(n_levels, n_time)`` array gives ``(n_levels,)``.  The
+moments are population moments (``1/N``) about the record's mean, as the thesis's equations print.
+
+Which indicator needs what:
+
+* single-signal indicators, listed in :data:`TIME_DOMAIN_INDICATORS`: :func:`peak`, :func:`rms`,
+  :func:`crest_factor`, :func:`kurtosis`, :func:`s_r`, :func:`s_alpha`; they take any signal
+  (original, Method 1 or Method 2 residual);
+* :func:`fgp`, :func:`fgp1` also need the baseline standard deviation ``sigma0``;
+* :func:`fm4`, :func:`m6a`, :func:`m8a` are single-signal formulas whose input by definition is a
+  *difference signal* (:func:`gearcrack.residuals.difference_signal`);
+* :func:`na4` takes the whole sequence of residual records ordered by fault level, because its
+  denominator averages the variance over the records so far;
+* :func:`spectral_kurtosis` and :func:`baseline_statistics` reduce *across datasets*, and
+  :func:`frequency_domain_fgp` compares a spectrum with per-bin baseline statistics.
+
+Degenerate records.  A constant record (for instance the Method 2 residual of the healthy gear,
+which is identically zero, NOTES item 17) has no defined shape: the normalized indicators
+(crest factor, kurtosis, S_r, S_alpha, FM4, M6A, M8A, NA4, spectral kurtosis) return NaN for it,
+without a floating-point warning, while ``peak`` and ``rms`` return 0.  A record counts as constant
+when its peak-to-peak range is exactly zero.  The NaN never propagates silently into a
+comparison: :func:`change_from_healthy` raises for a NaN or zero reference and :func:`fgp` /
+:func:`fgp1` raise for ``sigma0 <= 0``, so the caller must pick an explicit reference.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "TIME_DOMAIN_INDICATORS",
+    "baseline_statistics",
+    "change_from_healthy",
+    "crest_factor",
+    "fft_magnitude",
+    "fgp",
+    "fgp1",
+    "fm4",
+    "frequency_domain_fgp",
+    "kurtosis",
+    "m6a",
+    "m8a",
+    "na4",
+    "peak",
+    "rms",
+    "s_alpha",
+    "s_r",
+    "spectral_kurtosis",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+# --- helpers ---------------------------------------------------------------------------------
+def _as_real(x: ArrayLike, name: str, axis: int, min_size: int = 2) -> tuple[FloatArray, int]:
+    """Return ``x`` as float64 and ``axis`` normalized, checking size along ``axis``."""
+    arr = np.asarray(x)
+    if np.iscomplexobj(arr):
+        raise ValueError(f"{name} must be real-valued, got dtype {arr.dtype}")
+    arr = arr.astype(np.float64, copy=False)
+    if not -arr.ndim <= axis < arr.ndim:
+        raise ValueError(f"axis {axis} is out of bounds for {name} of shape {arr.shape}")
+    axis %= arr.ndim
+    if arr.shape[axis] < min_size:
+        raise ValueError(f"{name} needs >= {min_size} samples along axis {axis}, got {arr.shape}")
+    return arr, axis
+
+
+def _centered(x: FloatArray, axis: int) -> FloatArray:
+    """Deviations from the mean; exactly zero for constant records (no round-off residue)."""
+    constant = np.ptp(x, axis=axis, keepdims=True) == 0
+    return np.where(constant, 0.0, x - x.mean(axis=axis, keepdims=True))
+
+
+def _ratio(num: ArrayLike, den: ArrayLike) -> FloatArray:
+    """``num / den`` with NaN, and no warning, where ``den == 0`` (degenerate record)."""
+    num = np.asarray(num, dtype=np.float64)
+    den = np.asarray(den, dtype=np.float64)
+    out = np.full(np.broadcast_shapes(num.shape, den.shape), np.nan)
+    np.divide(num, den, out=out, where=den != 0)
+    return out
+
+
+def _standardized_moment(x: ArrayLike, order: int, axis: int) -> FloatArray:
+    """Mean of ``(x - mean)**order`` over the ``order / 2`` power of the variance."""
+    arr, axis = _as_real(x, "x", axis)
+    c = _centered(arr, axis)
+    return _ratio(np.mean(c**order, axis=axis), np.mean(c**2, axis=axis) ** (order / 2))
+
+
+def _positive_array(value: ArrayLike, name: str) -> FloatArray:
+    arr = np.asarray(value, dtype=np.float64)
+    if not np.all(np.isfinite(arr) & (arr > 0)):
+        raise ValueError(
+            f"{name} must be positive and finite; a zero baseline spread (e.g. the identically "
+            f"zero Method 2 residual of the healthy gear) needs an explicit reference {name}"
+        )
+    return arr
+
+
+# --- single-signal time-domain indicators ----------------------------------------------------
+def peak(x: ArrayLike, axis: int = -1) -> FloatArray:
+    """Peak level, half the peak-to-peak range, ``(max x - min x) / 2`` (thesis eq 2.1).
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Peak level over the remaining axes.
+    """
+    arr, axis = _as_real(x, "x", axis)
+    return np.asarray(0.5 * np.ptp(arr, axis=axis), dtype=np.float64)
+
+
+def rms(x: ArrayLike, axis: int = -1, *, center: bool = True) -> FloatArray:
+    """RMS value, ``sqrt(mean((x - mean x)**2))`` (thesis eqs 2.2 and 5.1).
+
+    The thesis's "RMS" is the standard deviation about the mean (population, ``1/N``); both
+    eq 2.2 and eq 5.1 print it so, and for a displacement signal the uncentred RMS would only
+    track the static deflection.  ``center=False`` gives the textbook ``sqrt(mean(x**2))``.
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+    center
+        Subtract the mean first (default, thesis).
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        RMS over the remaining axes (0 for a constant record when centred).
+    """
+    arr, axis = _as_real(x, "x", axis)
+    c = _centered(arr, axis) if center else arr
+    return np.asarray(np.sqrt(np.mean(c**2, axis=axis)), dtype=np.float64)
+
+
+def crest_factor(x: ArrayLike, axis: int = -1, *, center: bool = True) -> FloatArray:
+    """Crest factor, crest value over RMS, ``sup|x| / sqrt(mean x**2)`` (thesis eq 2.3).
+
+    Eq 2.3 prints the raw signal, while its own words ("crest value / RMS") with the RMS of
+    eq 2.2 point to the centred signal; the thesis never evaluates the crest factor in its results.
+    The default ``center=True`` applies eq 2.3 to ``x - mean x`` (for a displacement with a large
+    static mean the raw form is ~1 whatever the vibration); ``center=False`` is eq 2.3 as printed.
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+    center
+        Subtract the mean first.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Crest factor (sqrt 2 for a sinusoid sampled at its peaks); NaN for a degenerate record.
+    """
+    arr, axis = _as_real(x, "x", axis)
+    c = _centered(arr, axis) if center else arr
+    return _ratio(np.max(np.abs(c), axis=axis), np.sqrt(np.mean(c**2, axis=axis)))
+
+
+def kurtosis(x: ArrayLike, axis: int = -1) -> FloatArray:
+    """Kurtosis, ``mean((x - mean)**4) / mean((x - mean)**2)**2`` (thesis eqs 2.4 and 5.2).
+
+    Not the excess kurtosis: 3 for Gaussian data, 1.5 for a sinusoid.
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Kurtosis over the remaining axes; NaN for a constant record.
+    """
+    return _standardized_moment(x, 4, axis)
+
+
+def s_r(x: ArrayLike, axis: int = -1) -> FloatArray:
+    """S_r, the normalized third absolute central moment (thesis eq 5.3).
+
+    ``S_r = mean([(x - mean)**2]**(3/2)) / [mean((x - mean)**2)]**(3/2)
+    = mean|x - mean|**3 / std**3`` (population std); ``2 sqrt(2/pi)`` ~ 1.596 for Gaussian data.
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        S_r over the remaining axes; NaN for a constant record.
+    """
+    arr, axis = _as_real(x, "x", axis)
+    c = _centered(arr, axis)
+    return _ratio(np.mean(np.abs(c) ** 3, axis=axis), np.mean(c**2, axis=axis) ** 1.5)
+
+
+def s_alpha(x: ArrayLike, axis: int = -1) -> FloatArray:
+    """S_alpha, third absolute moment over the cube of the mean absolute deviation (eq 5.4).
+
+    ``S_alpha = mean|x - mean|**3 / (mean|x - mean|)**3``; it shares the numerator of S_r but
+    normalizes by the mean absolute deviation.  Gaussian data give exactly pi
+    (``E|Z|**3 / (E|Z|)**3 = 2 sqrt(2/pi) / (2/pi)**(3/2)``), a sinusoid pi**2 / 6.
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        S_alpha over the remaining axes; NaN for a constant record.
+    """
+    arr, axis = _as_real(x, "x", axis)
+    a = np.abs(_centered(arr, axis))
+    return _ratio(np.mean(a**3, axis=axis), np.mean(a, axis=axis) ** 3)
+
+
+TIME_DOMAIN_INDICATORS: dict[str, Callable[..., FloatArray]] = {
+    "peak": peak,
+    "rms": rms,
+    "crest_factor": crest_factor,
+    "kurtosis": kurtosis,
+    "s_r": s_r,
+    "s_alpha": s_alpha,
+}
+"""Single-signal indicators by coordinate label; each is called as ``f(x, axis=-1)``."""
+
+
+# --- baseline-referenced time-domain indicators (Lin et al.) ---------------------------------
+def _exceedance(x: ArrayLike, sigma0: ArrayLike, k: float, axis: int) -> tuple[FloatArray, int]:
+    """Standardized excess ``(r_i - r_bar) / (k sigma0)`` and the normalized axis."""
+    arr, axis = _as_real(x, "x", axis)
+    if not (np.isfinite(k) and k > 0):
+        raise ValueError(f"k must be a positive finite number, got {k!r}")
+    s0 = _positive_array(sigma0, "sigma0")
+    out_shape = arr.shape[:axis] + arr.shape[axis + 1 :]
+    try:
+        s0 = np.expand_dims(np.broadcast_to(s0, out_shape), axis)
+    except ValueError:
+        raise ValueError(f"sigma0 shape {s0.shape} must broadcast to {out_shape}") from None
+    excess = (arr - arr.mean(axis=axis, keepdims=True)) / (k * s0)
+    return excess, axis
+
+
+def fgp(x: ArrayLike, sigma0: ArrayLike, axis: int = -1, *, k: float = 3.0) -> FloatArray:
+    """Fault growth parameter FGP of Lin et al. (thesis eq 2.5), in percent.
+
+    ``FGP = 100 / L * sum_i I(r_i > r_bar + k sigma0)`` with ``r_bar`` the mean of the current
+    signal (NOTES item 10) and ``sigma0`` the baseline standard deviation; one-sided.
+
+    Parameters
+    ----------
+    x
+        Current signal(s) r (original or residual).
+    sigma0
+        Baseline standard deviation, > 0, broadcastable to the output shape; e.g.
+        ``np.std(baseline, ddof=1)`` (MATLAB's ``std``) of the healthy record.
+    axis
+        Time axis to reduce.
+    k
+        Threshold in baseline standard deviations (3 in the thesis).
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Percentage of points beyond the threshold.
+
+    Raises
+    ------
+    ValueError
+        If ``sigma0`` is not positive and finite (the degenerate baseline of NOTES item 17).
+    """
+    excess, axis = _exceedance(x, sigma0, k, axis)
+    return np.asarray(100.0 * np.mean(excess > 1.0, axis=axis), dtype=np.float64)
+
+
+def fgp1(x: ArrayLike, sigma0: ArrayLike, axis: int = -1, *, k: float = 3.0) -> FloatArray:
+    """Weighted fault growth parameter FGP1 of Lin et al. (thesis eq 2.6), in percent.
+
+    ``FGP1 = 100 sum_i (w_i / W) I(r_i > r_bar + k sigma0)`` with ``W = sum_i w_i`` and, with
+    the indicator the garbled eq 2.6 lost (NOTES item 16), ``w_i = 1`` for
+    ``r_i <= r_bar + k sigma0`` and ``w_i = floor((r_i - r_bar) / (k sigma0)) + 1`` beyond.
+    Outliers weigh >= 2, so ``FGP1 >= FGP`` (equal only at 0 or 100 %).
+
+    Parameters
+    ----------
+    x
+        Current signal(s) r.
+    sigma0
+        Baseline standard deviation, > 0, broadcastable to the output shape.
+    axis
+        Time axis to reduce.
+    k
+        Threshold in baseline standard deviations (3 in the thesis).
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Weighted percentage of points beyond the threshold.
+
+    Raises
+    ------
+    ValueError
+        If ``sigma0`` is not positive and finite.
+    """
+    excess, axis = _exceedance(x, sigma0, k, axis)
+    outlier = excess > 1.0
+    w = np.where(outlier, np.floor(excess) + 1.0, 1.0)
+    return np.asarray(
+        100.0 * np.sum(w * outlier, axis=axis) / np.sum(w, axis=axis), dtype=np.float64
+    )
+
+
+# --- Stewart / Zakrajsek gear metrics --------------------------------------------------------
+def fm4(difference: ArrayLike, axis: int = -1) -> FloatArray:
+    """FM4, the normalized fourth moment of the difference signal (Stewart 1977; eq 2.12).
+
+    ``FM4 = N sum (d - d_bar)**4 / [sum (d - d_bar)**2]**2`` -- the kurtosis of the difference
+    signal d (:func:`gearcrack.residuals.difference_signal`); 3 for Gaussian d.
+
+    Parameters
+    ----------
+    difference
+        Difference signal(s) d.
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        FM4 over the remaining axes; NaN for a constant record.
+    """
+    return _standardized_moment(difference, 4, axis)
+
+
+def m6a(difference: ArrayLike, axis: int = -1) -> FloatArray:
+    """M6A, the normalized sixth moment of the difference signal (Zakrajsek 1993).
+
+    ``M6A = N**2 sum (d - d_bar)**6 / [sum (d - d_bar)**2]**3``; 15 for Gaussian d.
+
+    Parameters
+    ----------
+    difference
+        Difference signal(s) d.
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        M6A over the remaining axes; NaN for a constant record.
+    """
+    return _standardized_moment(difference, 6, axis)
+
+
+def m8a(difference: ArrayLike, axis: int = -1) -> FloatArray:
+    """M8A, the normalized eighth moment of the difference signal (Zakrajsek 1993).
+
+    ``M8A = N**3 sum (d - d_bar)**8 / [sum (d - d_bar)**2]**4``; 105 for Gaussian d.
+
+    Parameters
+    ----------
+    difference
+        Difference signal(s) d.
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        M8A over the remaining axes; NaN for a constant record.
+    """
+    return _standardized_moment(difference, 8, axis)
+
+
+def na4(residuals: ArrayLike, axis: int = -1, run_axis: int = -2) -> FloatArray:
+    """NA4 of a sequence of residual records ordered by fault level (Zakrajsek 1993).
+
+    For record (run) M: ``NA4_M = mean((r_M - r_bar_M)**4) / [(1/M) sum_{m=1..M} var_m]**2``,
+    i.e. the fourth moment of the current residual normalized by the square of its variance
+    averaged over the runs so far (population variances), so ``NA4_1`` is the kurtosis of the
+    first record and a growing fault is not normalized away by its own variance.  The thesis
+    names NA4 (section 2.2.2) without a formula.
+
+    Parameters
+    ----------
+    residuals
+        Residual signals, runs along ``run_axis`` in acquisition order, time along ``axis``.
+    axis
+        Time axis to reduce.
+    run_axis
+        Axis of the runs (indexed in ``residuals``); must differ from ``axis``.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        NA4 of every run, shape of ``residuals`` without ``axis``; NaN while all runs so far
+        are constant.
+    """
+    arr, axis = _as_real(residuals, "residuals", axis)
+    if not -arr.ndim <= run_axis < arr.ndim or run_axis % arr.ndim == axis:
+        raise ValueError(f"run_axis {run_axis} must be a valid axis other than axis {axis}")
+    run_axis %= arr.ndim
+    c = _centered(arr, axis)
+    m4 = np.mean(c**4, axis=axis)
+    var = np.mean(c**2, axis=axis)
+    out_run_axis = run_axis - (run_axis > axis)
+    runs = np.arange(1, var.shape[out_run_axis] + 1).reshape(
+        [-1 if i == out_run_axis else 1 for i in range(var.ndim)]
+    )
+    running_var = np.cumsum(var, axis=out_run_axis) / runs
+    return _ratio(m4, running_var**2)
+
+
+# --- comparison with the healthy state -------------------------------------------------------
+def change_from_healthy(values: ArrayLike, healthy_value: ArrayLike) -> FloatArray:
+    """Percent change from the healthy value, ``100 (value - healthy) / healthy`` (Figure 5.1).
+
+    The thesis plots kurtosis, RMS, S_r and S_alpha this way ("deduct the healthy tooth kurtosis
+    from the cracked one, divide the difference by the healthy tooth kurtosis"), so that they
+    share a scale with FGP and FGP1, which are already percentages.
+
+    Parameters
+    ----------
+    values
+        Indicator values at the fault levels.
+    healthy_value
+        Reference value(s), broadcastable to ``values``.  For a degenerate healthy record (the
+        zero Method 2 residual, whose normalized indicators are NaN) pass an explicit reference,
+        e.g. the indicator of the first cracked level.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Change in percent.
+
+    Raises
+    ------
+    ValueError
+        If ``healthy_value`` is zero or not finite.
+    """
+    v = np.asarray(values, dtype=np.float64)
+    h = np.asarray(healthy_value, dtype=np.float64)
+    if not np.all(np.isfinite(h) & (h != 0)):
+        raise ValueError(
+            "healthy_value must be finite and non-zero; for a degenerate healthy record pass an "
+            "explicit reference value"
+        )
+    return np.asarray(100.0 * (v - h) / h, dtype=np.float64)
+
+
+# --- frequency domain (section 5.3) ----------------------------------------------------------
+def fft_magnitude(
+    x: ArrayLike, axis: int = -1, n: int | None = None, *, remove_mean: bool = False
+) -> FloatArray:
+    """One-sided FFT magnitude ``|X(k)|`` (thesis eq 2.8), bins ``k = 0 .. ceil(n/2) - 1``.
+
+    Section 5.3 transforms each raw 1000-point signal with a 1000-point FFT and uses "500
+    frequency components" from 0 Hz in 10 Hz steps: MATLAB's ``abs(X(1:N/2))``, DC included,
+    Nyquist bin excluded, unnormalized.  Hence the defaults: raw signal, ``(n + 1) // 2`` bins;
+    the frequencies are ``numpy.fft.rfftfreq(n, 1/fs)[:(n + 1) // 2]``.  ``remove_mean=True`` zeroes
+    the DC bin (the static deflection).
+
+    Parameters
+    ----------
+    x
+        Signal(s).
+    axis
+        Time axis; replaced by the frequency axis in the output.
+    n
+        FFT length (zero-padding or truncation as in :func:`numpy.fft.fft`); default the record
+        length.
+    remove_mean
+        Subtract the mean before the transform.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Magnitudes with ``(n + 1) // 2`` bins along ``axis``.
+    """
+    arr, axis = _as_real(x, "x", axis)
+    if remove_mean:
+        arr = arr - arr.mean(axis=axis, keepdims=True)
+    n_fft = arr.shape[axis] if n is None else int(n)
+    if n_fft < 2:
+        raise ValueError(f"n must be >= 2, got {n!r}")
+    spectrum = np.fft.rfft(arr, n=n_fft, axis=axis)
+    keep = np.arange((n_fft + 1) // 2)
+    return np.abs(np.take(spectrum, keep, axis=axis))
+
+
+def spectral_kurtosis(magnitudes: ArrayLike, axis: int = 0) -> FloatArray:
+    """Spectral kurtosis across datasets (thesis eq 5.6, after Dwyer 1983).
+
+    ``K(F_p) = mean_i |X(i, F_p)|**4 / [mean_i |X(i, F_p)|**2]**2`` over the datasets i, raw
+    (non-central) moments and no "- 2" (NOTES item 11).  It is 2 for complex Gaussian
+    X (Rayleigh magnitudes), 3 for real Gaussian X (DC bin of noise) and 1 for magnitudes that are
+    the same in every dataset; the thesis compares it with 3.
+
+    Parameters
+    ----------
+    magnitudes
+        Spectrum magnitudes; complex spectra are converted with ``abs``.
+    axis
+        Dataset axis to reduce (default 0: ``(n_datasets, n_bins)``).
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        SK per frequency bin; NaN where all magnitudes are zero.
+    """
+    mag = np.abs(np.asarray(magnitudes))
+    mag, axis = _as_real(mag, "magnitudes", axis)
+    p2 = np.mean(mag**2, axis=axis)
+    return _ratio(np.mean(mag**4, axis=axis), p2**2)
+
+
+def baseline_statistics(
+    baseline_magnitudes: ArrayLike, axis: int = 0, *, ddof: int = 1
+) -> tuple[FloatArray, FloatArray]:
+    """Per-bin baseline mean r_bar and standard deviation sigma_0 (section 5.3, Figure 5.11).
+
+    ``ddof=1`` (sample standard deviation) is the default because the thesis computed with
+    MATLAB's ``std``.  With k = 3 and ten baseline datasets no baseline member can exceed
+    ``r_bar + 3 sigma_0`` (Samuelson's bound ``|r_i - r_bar| <= (n - 1)/sqrt(n) sigma_0`` =
+    2.85 sigma_0 for ddof=1), so the baseline's own FGP is 0 by construction, whatever the
+    distribution (with ddof=0 the bound ``sqrt(n - 1) sigma_0`` is exactly 3 sigma_0 at n = 10).
+
+    Parameters
+    ----------
+    baseline_magnitudes
+        Magnitudes of the baseline datasets, shape ``(n_datasets, n_bins)`` for ``axis=0``.
+    axis
+        Dataset axis to reduce.
+    ddof
+        Delta degrees of freedom of the standard deviation.
+
+    Returns
+    -------
+    mean, std : numpy.ndarray of float64
+        Per-bin mean and standard deviation.
+    """
+    mag, axis = _as_real(baseline_magnitudes, "baseline_magnitudes", axis, min_size=ddof + 1)
+    return mag.mean(axis=axis), mag.std(axis=axis, ddof=ddof)
+
+
+def frequency_domain_fgp(
+    magnitudes: ArrayLike,
+    baseline_mean: ArrayLike,
+    baseline_std: ArrayLike,
+    *,
+    k: float = 3.0,
+    axis: int = -1,
+) -> FloatArray:
+    """Frequency-domain FGP (thesis section 5.3, Figure 5.12), in percent.
+
+    ``100 / P * sum_p I(|X(F_p)| > r_bar(F_p) + k sigma_0(F_p))`` over the P bins, one-sided,
+    with the baseline mean of each bin (not the current signal's mean, NOTES item 10).
+
+    Parameters
+    ----------
+    magnitudes
+        Spectrum magnitude(s) of the current signal(s), bins along ``axis``.
+    baseline_mean, baseline_std
+        Per-bin baseline mean and standard deviation (:func:`baseline_statistics`), shape
+        ``(n_bins,)`` or broadcastable to ``magnitudes`` with bins last.
+    k
+        Threshold in baseline standard deviations.
+    axis
+        Frequency axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        Percentage of outlier bins per signal.
+    """
+    mag, axis = _as_real(magnitudes, "magnitudes", axis, min_size=1)
+    mag = np.moveaxis(mag, axis, -1)
+    mean = np.asarray(baseline_mean, dtype=np.float64)
+    std = np.asarray(baseline_std, dtype=np.float64)
+    if not np.all(np.isfinite(std) & (std >= 0)):
+        raise ValueError("baseline_std must be finite and non-negative")
+    if not np.all(np.isfinite(mean)):
+        raise ValueError("baseline_mean must be finite")
+    if not (np.isfinite(k) and k > 0):
+        raise ValueError(f"k must be a positive finite number, got {k!r}")
+    try:
+        threshold = np.broadcast_to(mean + k * std, mag.shape)
+    except ValueError:
+        raise ValueError(
+            f"baseline_mean {mean.shape} and baseline_std {std.shape} must broadcast to the "
+            f"magnitudes with bins last, {mag.shape}"
+        ) from None
+    return np.asarray(100.0 * np.mean(mag > threshold, axis=-1), dtype=np.float64)

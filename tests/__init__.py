@@ -1,0 +1,1 @@
+"""gearcrack test suite."""

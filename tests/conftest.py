@@ -1,0 +1,27 @@
+"""Shared fixtures: the thesis gear pair (Table 3.1) built from the shipped gearbox file."""
+
+import math
+from pathlib import Path
+
+import pytest
+
+from gearcrack import config
+from gearcrack.geometry import GearPair
+
+ROOT = Path(__file__).resolve().parents[1]
+CRACK_ANGLE = math.radians(45)
+
+
+@pytest.fixture(scope="session")
+def thesis_gearbox() -> dict:
+    return config.load_yaml(ROOT / "config" / "gearboxes" / "thesis.yaml")
+
+
+@pytest.fixture(scope="session")
+def thesis_pair(thesis_gearbox) -> GearPair:
+    return config.gear_pair(thesis_gearbox)
+
+
+@pytest.fixture(scope="session")
+def workflow_config() -> dict:
+    return config.load_yaml(ROOT / "config" / "config.yaml")

@@ -1,0 +1,63 @@
+# Configuration: validation before any job runs, per-study settings for params, targets.
+import sys
+
+from snakemake.utils import validate
+
+from gearcrack import config as gc
+
+validate(config, "../schemas/config.schema.yaml")
+
+try:
+    STUDIES = gc.load_studies(config, workflow.basedir, "workflow/schemas")
+except gc.ConfigError as error:
+    # A user's mistake: say what and where, without a traceback, before any job runs.
+    sys.exit(f"Configuration error:\n{error}")
+
+
+wildcard_constraints:
+    study="|".join(STUDIES),
+    crack=r"c\d{6}",
+
+
+def all_targets():
+    """Every final output of every listed study."""
+    targets = []
+    for study in STUDIES:
+        targets += [f"results/{study}/stiffness.nc"]
+        targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
+    return targets
+
+
+def settings(wildcards):
+    """The study's whole resolved settings (recorded as a hash in every result)."""
+    return STUDIES[wildcards.study].settings
+
+
+def gearbox(wildcards):
+    return STUDIES[wildcards.study].gearbox
+
+
+def crack_settings(wildcards):
+    return STUDIES[wildcards.study].settings["crack"]
+
+
+def stiffness_settings(wildcards):
+    return STUDIES[wildcards.study].settings["stiffness"]
+
+
+# Figures: the NetCDF stages each figure reads (rule figure in figures.smk).
+FIGURE_DATA = {
+    "fig_3_2": ["stiffness"],
+    "fig_3_7": ["stiffness"],
+    "fig_3_12": ["stiffness"],
+}
+FIGURES = list(FIGURE_DATA)
+
+
+wildcard_constraints:
+    fig="|".join(FIGURES),
+
+
+def figure_data(wildcards):
+    """The NetCDF files a figure reads, by stage name."""
+    return {stage: f"results/{wildcards.study}/{stage}.nc" for stage in FIGURE_DATA[wildcards.fig]}

@@ -1,0 +1,20 @@
+# Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting,
+# listed as an input so that editing it reruns that figure alone.
+
+
+rule figure:
+    input:
+        unpack(figure_data),
+        code="src/gearcrack/plotting/{fig}.py",
+    output:
+        "results/{study}/figures/{fig}.png",
+    log:
+        "results/{study}/logs/{fig}.log",
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        figure="{fig}",
+    message:
+        "Figure {wildcards.fig} of study {wildcards.study}"
+    script:
+        "../scripts/figure.py"

@@ -1,0 +1,22 @@
+# Stage 1: gear geometry and time-varying mesh stiffness, healthy and cracked (thesis ch. 3).
+
+
+rule stiffness:
+    output:
+        "results/{study}/stiffness.nc",
+    log:
+        "results/{study}/logs/stiffness.log",
+    benchmark:
+        "results/{study}/benchmarks/stiffness.tsv"
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+        settings=settings,
+        gearbox=gearbox,
+        crack=crack_settings,
+        stiffness=stiffness_settings,
+    message:
+        "Mesh stiffness of every crack level of study {wildcards.study}"
+    script:
+        "../scripts/stiffness.py"

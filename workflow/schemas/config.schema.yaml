@@ -1,0 +1,58 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: gearcrack workflow configuration (config/config.yaml)
+type: object
+additionalProperties: false
+required: [studies, study_settings]
+properties:
+  studies:
+    description: names of the studies to build; each must be a key of study_settings
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+  study_settings:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    additionalProperties: {$ref: "#/$defs/study"}
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  study:
+    type: object
+    additionalProperties: false
+    required: [gearbox, crack, stiffness]
+    properties:
+      gearbox:
+        description: path of the gearbox file, relative to the workflow root
+        type: string
+        pattern: "\\.ya?ml$"
+      crack:
+        type: object
+        additionalProperties: false
+        required: [angle_deg, q1_step_m, q2_step_m, q2_max_fraction]
+        properties:
+          angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          q1_step_m: {$ref: "#/$defs/positive"}
+          q2_step_m: {$ref: "#/$defs/positive"}
+          q2_max_fraction: {type: number, minimum: 0, maximum: 1}
+          extra_levels_percent:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 100}
+            default: []
+          sample_cracks_m:
+            description: "[q1, q2] pairs in m for Figures 3.7 and 3.12"
+            type: array
+            items:
+              type: array
+              items: {type: number, minimum: 0}
+              minItems: 2
+              maxItems: 2
+            default: []
+          cracked_tooth: {type: integer, minimum: 0, default: 0}
+      stiffness:
+        type: object
+        additionalProperties: false
+        properties:
+          samples_per_mesh: {type: integer, minimum: 8, default: 200}
+          quadrature_nodes: {type: integer, minimum: 4, maximum: 400, default: 48}
+          min_section_fraction: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0}
