@@ -28,3 +28,35 @@ study_settings:
       # that (the cracked tooth then carries nothing near its tip), > 0 floors the section
       # at this fraction of the healthy one.
       min_section_fraction: 0.0
+
+    fourier:
+      mesh_harmonics: 40  # R of eq 4.8 (section 4.2)
+      shaft_harmonics: 80  # L of eq 4.9 (section 4.3)
+      max_sweeps: 20  # alternating least squares sweeps for eq 4.9 at most ...
+      tolerance: 1.0e-3  # ... stopping when a sweep lowers the error by less (relative)
+
+    dynamics:
+      # fourier: k_t(t) from eq 4.8 (healthy) / eq 4.9 (cracked), as the thesis;
+      # interpolate: the computed k_t itself, periodically interpolated (no fit error).
+      stiffness_model: fourier
+      # printed: eq 4.1 as printed (+F on both y1 and y2), what the thesis computed (NOTES
+      # item 14); newton: -F on the gear, consistent with Newton's third law.
+      mesh_force_sign: printed
+      # as_printed: Table 4.1's M1 and M2, which do not balance through 48/19: the drive
+      # decelerates uniformly and the mesh carries 541 N instead of 420 N.  The thesis
+      # integrated exactly these torques with a stiffness that depends on time only, so this
+      # is what it simulated; balanced (M2 = M1 N2/N1) scales the vibration by about 420/541
+      # and leaves the normalized indicators (kurtosis, S_r, S_alpha, FGP) nearly unchanged.
+      torque: as_printed
+      # periodic: the steady state directly (no transient); settle: integrate from the static
+      # equilibrium through settling_time_s; bdf: scipy's BDF with the analytic Jacobian and
+      # rtol/atol (slow; for comparisons).
+      method: periodic
+      steps_per_sample: 64  # exponential-midpoint steps per output sample (converged 5e-4)
+      settling_time_s: 0.2  # used by settle and bdf
+      rtol: 1.0e-8  # used by bdf
+      atol: 1.0e-14  # used by bdf [m, rad, m/s, rad/s alike]
+
+    record:
+      sample_rate_hz: 10000  # 0.1 ms sampling (section 4.2)
+      duration_s: 0.1  # 1000 samples, 3 revolutions at 30 Hz

@@ -211,3 +211,39 @@ def load_studies(
     if problems:
         raise ConfigError("\n".join(problems))
     return studies
+
+
+def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, Any]):
+    """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings."""
+    from gearcrack.dynamics import GearboxModel  # noqa: PLC0415 (keeps the Snakefile light)
+
+    masses, supports = gearbox["masses"], gearbox["supports"]
+    operation = gearbox["operation"]
+    return GearboxModel(
+        pinion_mass=masses["pinion_mass_kg"],
+        gear_mass=masses["gear_mass_kg"],
+        pinion_inertia=masses["pinion_inertia_kg_m2"],
+        gear_inertia=masses["gear_inertia_kg_m2"],
+        motor_inertia=masses["motor_inertia_kg_m2"],
+        load_inertia=masses["load_inertia_kg_m2"],
+        base_radius_pinion=pair.base_radius_pinion,
+        base_radius_gear=pair.base_radius_gear,
+        input_bearing_stiffness=supports["input_bearing_stiffness_n_per_m"],
+        output_bearing_stiffness=supports["output_bearing_stiffness_n_per_m"],
+        input_bearing_damping=supports["input_bearing_damping_n_s_per_m"],
+        output_bearing_damping=supports["output_bearing_damping_n_s_per_m"],
+        input_coupling_stiffness=supports["input_coupling_stiffness_n_m_per_rad"],
+        output_coupling_stiffness=supports["output_coupling_stiffness_n_m_per_rad"],
+        input_coupling_damping=supports["input_coupling_damping_n_m_s_per_rad"],
+        output_coupling_damping=supports["output_coupling_damping_n_m_s_per_rad"],
+        mesh_damping_factor=gearbox["mesh"]["damping_factor_s"],
+        motor_torque=operation["motor_torque_n_m"],
+        load_torque=operation["load_torque_n_m"],
+        mesh_force_sign=dynamics["mesh_force_sign"],
+        torque=dynamics["torque"],
+    )
+
+
+def shaft_frequency(gearbox: dict[str, Any]) -> float:
+    """Input shaft frequency f_1 [Hz]."""
+    return float(gearbox["operation"]["input_speed_hz"])

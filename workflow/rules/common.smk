@@ -23,7 +23,7 @@ def all_targets():
     """Every final output of every listed study."""
     targets = []
     for study in STUDIES:
-        targets += [f"results/{study}/stiffness.nc"]
+        targets += [f"results/{study}/{stage}.nc" for stage in ("stiffness", "signals")]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
     return targets
 
@@ -43,6 +43,26 @@ def crack_settings(wildcards):
 
 def stiffness_settings(wildcards):
     return STUDIES[wildcards.study].settings["stiffness"]
+
+
+def dynamics_settings(wildcards):
+    return STUDIES[wildcards.study].settings["dynamics"]
+
+
+def fourier_settings(wildcards):
+    return STUDIES[wildcards.study].settings["fourier"]
+
+
+def record_settings(wildcards):
+    return STUDIES[wildcards.study].settings["record"]
+
+
+def level_signals(wildcards):
+    """Per-level signal files of a study, healthy first (the gather order)."""
+    return [
+        f"results/{wildcards.study}/signals/{crack}.nc"
+        for crack in STUDIES[wildcards.study].crack_ids
+    ]
 
 
 # Figures: the NetCDF stages each figure reads (rule figure in figures.smk).

@@ -20,7 +20,7 @@ $defs:
   study:
     type: object
     additionalProperties: false
-    required: [gearbox, crack, stiffness]
+    required: [gearbox, crack, stiffness, fourier, dynamics, record]
     properties:
       gearbox:
         description: path of the gearbox file, relative to the workflow root
@@ -56,3 +56,32 @@ $defs:
           samples_per_mesh: {type: integer, minimum: 8, default: 200}
           quadrature_nodes: {type: integer, minimum: 4, maximum: 400, default: 48}
           min_section_fraction: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0}
+      fourier:
+        type: object
+        additionalProperties: false
+        required: [mesh_harmonics, shaft_harmonics]
+        properties:
+          mesh_harmonics: {type: integer, minimum: 1}
+          shaft_harmonics: {type: integer, minimum: 1}
+          max_sweeps: {type: integer, minimum: 1, default: 20}
+          tolerance: {type: number, exclusiveMinimum: 0, default: 1.0e-3}
+      dynamics:
+        type: object
+        additionalProperties: false
+        required: [stiffness_model, mesh_force_sign, torque, method]
+        properties:
+          stiffness_model: {enum: [fourier, interpolate]}
+          mesh_force_sign: {enum: [printed, newton]}
+          torque: {enum: [as_printed, balanced]}
+          method: {enum: [periodic, settle, bdf]}
+          steps_per_sample: {type: integer, minimum: 1, default: 64}
+          settling_time_s: {type: number, minimum: 0, default: 0.2}
+          rtol: {type: number, exclusiveMinimum: 0, default: 1.0e-8}
+          atol: {type: number, exclusiveMinimum: 0, default: 1.0e-14}
+      record:
+        type: object
+        additionalProperties: false
+        required: [sample_rate_hz, duration_s]
+        properties:
+          sample_rate_hz: {$ref: "#/$defs/positive"}
+          duration_s: {$ref: "#/$defs/positive"}

@@ -1,0 +1,443 @@
+"""Six-degree-of-freedom lumped-parameter gearbox model (thesis ch. 4, eqs 4.1-4.7).
+
+Degrees of freedom ``q = (y1, y2, theta1, theta2, theta_m, theta_b)``: pinion and gear vertical
+displacement [m], pinion, gear, motor and load rotation [rad] (Bartelmus 2001; Figure 4.1).
+The mesh deflection along the line of action is ``delta = R_b1 theta1 - R_b2 theta2 - y1 + y2``
+and the mesh force ``F = k_t(t) delta + c_t(t) d(delta)/dt`` with ``c_t = mu k_t`` (eqs 4.4, 4.7).
+
+Sign of the mesh force (NOTES item 14).  From the mesh's potential energy ``k_t delta^2 / 2``
+the generalized force is ``-dV/dq``: ``+F`` on y1, ``-F`` on y2, ``-R_b1 F`` on theta1 and
+``+R_b2 F`` on theta2.  Eqs 4.2 (rotations) and the pinion's eq 4.1 agree with that; the gear's
+eq 4.1 prints ``+F`` on y2, which breaks Newton's third law (the mesh would push both bodies
+the same way).  ``mesh_force_sign="printed"`` reproduces the thesis, ``"newton"`` is the
+physically consistent model.
+
+Rigid-body motion.  The rotations have a rigid-body mode ``r`` (all shafts turning together,
+``theta2 = theta1 R_b1/R_b2``) on which no spring or damper acts.  The drive torques accelerate
+it uniformly, ``a = r.f / r.M.r``; with Table 4.1's torques as printed (``torque="as_printed"``,
+NOTES item 6) the drive decelerates at about 1.3e3 rad/s^2, with ``torque="balanced"``
+(M2 = M1 N2/N1) it runs at constant speed.  The stiffness is a function of time (the thesis
+fits k_t against t, eqs 4.8-4.9), so the rigid motion only shifts the loads: we solve in the
+frame of the rigid motion, adding the d'Alembert torques ``-a M r``, and in coordinates that
+are mass-orthogonal to ``r``.  The recorded angles are the elastic ones, relative to the
+rigid-body rotation; y1 and y2 are unaffected by that choice.
+
+The remaining system is linear in its state with a coefficient matrix that is affine in the
+mesh stiffness: ``x' = (A0 + k_t(t) A1) x + b`` with the analytic Jacobian ``A0 + k_t(t) A1``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+import scipy.linalg
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+StiffnessFunction = Callable[[FloatArray], FloatArray]
+
+DOF_NAMES = ("y1", "y2", "theta1", "theta2", "theta_m", "theta_b")
+
+
+@dataclass(frozen=True)
+class GearboxModel:
+    """Parameters of eqs 4.1-4.7 (Table 4.1), SI units."""
+
+    pinion_mass: float  # m1 [kg]
+    gear_mass: float  # m2 [kg]
+    pinion_inertia: float  # I1 [kg m2]
+    gear_inertia: float  # I2 [kg m2]
+    motor_inertia: float  # Im [kg m2]
+    load_inertia: float  # Ib [kg m2]
+    base_radius_pinion: float  # Rb1 [m]
+    base_radius_gear: float  # Rb2 [m]
+    input_bearing_stiffness: float  # k1 [N/m]
+    output_bearing_stiffness: float  # k2 [N/m]
+    input_bearing_damping: float  # c1 [N s/m]
+    output_bearing_damping: float  # c2 [N s/m]
+    input_coupling_stiffness: float  # kp [N m/rad]
+    output_coupling_stiffness: float  # kg [N m/rad]
+    input_coupling_damping: float  # cp [N m s/rad]
+    output_coupling_damping: float  # cg [N m s/rad]
+    mesh_damping_factor: float  # mu [s]
+    motor_torque: float  # M1 [N m]
+    load_torque: float  # M2 [N m]
+    mesh_force_sign: Literal["printed", "newton"] = "printed"
+    torque: Literal["as_printed", "balanced"] = "as_printed"
+
+    @property
+    def mass_matrix(self) -> FloatArray:
+        """Diagonal mass matrix of eqs 4.1-4.3."""
+        return np.diag(
+            [
+                self.pinion_mass,
+                self.gear_mass,
+                self.pinion_inertia,
+                self.gear_inertia,
+                self.motor_inertia,
+                self.load_inertia,
+            ]
+        )
+
+    @property
+    def deflection_vector(self) -> FloatArray:
+        """g with delta = g.q (eq 4.4)."""
+        return np.array([-1.0, 1.0, self.base_radius_pinion, -self.base_radius_gear, 0.0, 0.0])
+
+    @property
+    def mesh_force_direction(self) -> FloatArray:
+        """h with the mesh's generalized force -h F; h = g is Newton-consistent."""
+        h = self.deflection_vector.copy()
+        if self.mesh_force_sign == "printed":
+            h[1] = -h[1]  # eq 4.1 prints +F on the gear as well
+        return h
+
+    def _support_matrix(self, bearing: tuple[float, float], coupling: tuple[float, float]):
+        """Bearing (eq 4.5) and coupling (eq 4.6) stiffness or damping matrix."""
+        m = np.zeros((6, 6))
+        m[0, 0], m[1, 1] = bearing
+        cp, cg = coupling
+        m[np.ix_([2, 4], [2, 4])] += cp * np.array([[1.0, -1.0], [-1.0, 1.0]])
+        m[np.ix_([3, 5], [3, 5])] += cg * np.array([[1.0, -1.0], [-1.0, 1.0]])
+        return m
+
+    @property
+    def support_stiffness(self) -> FloatArray:
+        """Stiffness matrix of bearings and couplings."""
+        return self._support_matrix(
+            (self.input_bearing_stiffness, self.output_bearing_stiffness),
+            (self.input_coupling_stiffness, self.output_coupling_stiffness),
+        )
+
+    @property
+    def support_damping(self) -> FloatArray:
+        """Damping matrix of bearings and couplings."""
+        return self._support_matrix(
+            (self.input_bearing_damping, self.output_bearing_damping),
+            (self.input_coupling_damping, self.output_coupling_damping),
+        )
+
+    @property
+    def effective_load_torque(self) -> float:
+        """M2 as used: as printed, or M1 N2/N1 (= M1 R_b2/R_b1) when balanced [N m]."""
+        if self.torque == "balanced":
+            return self.motor_torque * self.base_radius_gear / self.base_radius_pinion
+        return self.load_torque
+
+    @property
+    def external_load(self) -> FloatArray:
+        """Generalized external forces: M1 on the motor, -M2 on the load (eq 4.3)."""
+        return np.array([0.0, 0.0, 0.0, 0.0, self.motor_torque, -self.effective_load_torque])
+
+    @property
+    def rigid_mode(self) -> FloatArray:
+        """Rigid-body rotation: theta1 = theta_m = 1, theta2 = theta_b = R_b1 / R_b2."""
+        ratio = self.base_radius_pinion / self.base_radius_gear
+        return np.array([0.0, 0.0, 1.0, ratio, 1.0, ratio])
+
+    @property
+    def rigid_acceleration(self) -> float:
+        """Angular acceleration of the pinion's rigid-body rotation, r.f / r.M.r [rad/s2]."""
+        r = self.rigid_mode
+        return float(r @ self.external_load / (r @ self.mass_matrix @ r))
+
+
+@dataclass(frozen=True)
+class LinearSystem:
+    """``x' = (A0 + k A1) x + b`` in the elastic coordinates ``z`` with ``q = basis z``.
+
+    The state is ``x = (z, z')``; ``basis`` (6 x 5) spans the coordinates mass-orthogonal to the
+    rigid-body mode.
+    """
+
+    a0: FloatArray
+    a1: FloatArray
+    b: FloatArray
+    basis: FloatArray
+    deflection: FloatArray  # delta = deflection . z
+    mesh_damping_factor: float
+
+    @property
+    def size(self) -> int:
+        """Number of first-order states."""
+        return self.b.size
+
+    def matrix(self, k: float) -> FloatArray:
+        """A(k) = A0 + k A1, the analytic Jacobian."""
+        return self.a0 + k * self.a1
+
+    def static_state(self, k: float) -> FloatArray:
+        """Equilibrium state under constant mesh stiffness ``k``: A(k) x + b = 0."""
+        return np.linalg.solve(self.matrix(k), -self.b)
+
+    def displacements(self, states: FloatArray) -> FloatArray:
+        """Physical q (6 DOFs, last axis) of states (..., size)."""
+        n = self.basis.shape[1]
+        return states[..., :n] @ self.basis.T
+
+    def velocities(self, states: FloatArray) -> FloatArray:
+        """Physical q' of states (..., size)."""
+        n = self.basis.shape[1]
+        return states[..., n:] @ self.basis.T
+
+
+def linear_system(model: GearboxModel) -> LinearSystem:
+    """Reduce eqs 4.1-4.7 to the elastic first-order system (see the module docstring)."""
+    mass = model.mass_matrix
+    rigid = model.rigid_mode
+    basis = scipy.linalg.null_space((mass @ rigid)[None, :])  # 6 x 5, orthonormal
+    g, h = model.deflection_vector, model.mesh_force_direction
+    m_r = basis.T @ mass @ basis
+    k0 = basis.T @ model.support_stiffness @ basis
+    c0 = basis.T @ model.support_damping @ basis
+    k_mesh = basis.T @ np.outer(h, g) @ basis  # per unit mesh stiffness
+    load = basis.T @ (model.external_load - model.rigid_acceleration * mass @ rigid)
+    inv_m = np.linalg.inv(m_r)
+    n = basis.shape[1]
+    a0 = np.zeros((2 * n, 2 * n))
+    a0[:n, n:] = np.eye(n)
+    a0[n:, :n] = -inv_m @ k0
+    a0[n:, n:] = -inv_m @ c0
+    a1 = np.zeros_like(a0)
+    a1[n:, :n] = -inv_m @ k_mesh
+    a1[n:, n:] = -model.mesh_damping_factor * inv_m @ k_mesh
+    b = np.concatenate([np.zeros(n), inv_m @ load])
+    return LinearSystem(a0, a1, b, basis, g @ basis, model.mesh_damping_factor)
+
+
+# --- mesh stiffness as a function of time ------------------------------------------------
+
+
+class PeriodicStiffness:
+    """k_t(t) by periodic linear interpolation of the computed stiffness (no fit error).
+
+    ``theta`` is the pinion angle grid on [0, 2 pi) and the pinion turns at ``shaft_frequency``:
+    t = theta / (2 pi f_1) (section 4.2).  Any object with ``period``, ``__call__(t)`` and an
+    exact antiderivative ``integral(t)`` can stand in for it (e.g.
+    :class:`gearcrack.fourier.TrigSeries`).
+    """
+
+    def __init__(self, theta: FloatArray, stiffness: FloatArray, shaft_frequency: float):
+        if not np.allclose(np.diff(theta), 2 * np.pi / theta.size):
+            raise ValueError("theta must be a uniform grid over one revolution")
+        self.period = 1 / shaft_frequency
+        samples = np.asarray(stiffness, dtype=float)
+        self.spacing = self.period / samples.size
+        self._closed = np.append(samples, samples[0])
+        self._cumulative = np.concatenate(
+            [[0.0], np.cumsum((self._closed[:-1] + self._closed[1:]) / 2 * self.spacing)]
+        )
+
+    def _locate(self, t: FloatArray):
+        t = np.asarray(t, dtype=float)
+        revolutions = np.floor(t / self.period)
+        phase = (t - revolutions * self.period) / self.spacing
+        j = np.minimum(phase.astype(int), self._closed.size - 2)
+        return revolutions, j, phase - j
+
+    def __call__(self, t: FloatArray) -> FloatArray:
+        """k_t at times ``t`` [N/m]."""
+        _, j, frac = self._locate(t)
+        return self._closed[j] * (1 - frac) + self._closed[j + 1] * frac
+
+    def integral(self, t: FloatArray) -> FloatArray:
+        """Exact integral of the interpolant from 0 to ``t`` [N s/m]."""
+        revolutions, j, frac = self._locate(t)
+        slope = self._closed[j + 1] - self._closed[j]
+        return (
+            revolutions * self._cumulative[-1]
+            + self._cumulative[j]
+            + self.spacing * frac * (self._closed[j] + slope * frac / 2)
+        )
+
+
+# --- the exponential integrator -----------------------------------------------------------
+
+
+class PropagatorTable:
+    """One-step propagators exp(h (A0 + k A1)) of the augmented state (x, 1), as functions of k.
+
+    The exponential midpoint rule with the step's mean stiffness k_n: it is exact for constant
+    stiffness and stable however stiff the system (the coupling damping of Table 4.1 gives
+    eigenvalues near -1.4e9 1/s, NOTES item 7), and second order in h for varying k_t, also
+    across the jumps of k_t at the single/double-pair transitions because the step uses the
+    exact mean.  Since A is affine in k, exp(h A(k)) is an entire function of k: it is
+    interpolated in k by a Chebyshev series, so a whole record costs a few dozen matrix
+    exponentials.
+    """
+
+    def __init__(self, system: LinearSystem, step: float, k_max: float, nodes: int = 32):
+        size = system.size
+        aug0 = np.zeros((size + 1, size + 1))
+        aug0[:size, :size] = system.a0
+        aug0[:size, size] = system.b
+        aug1 = np.zeros_like(aug0)
+        aug1[:size, :size] = system.a1
+        self.k_max = k_max
+        self.nodes = nodes
+        x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)  # Chebyshev points
+        k = (x + 1) / 2 * k_max
+        values = scipy.linalg.expm(step * aug0[None] + (step * k)[:, None, None] * aug1[None])
+        # Coefficients of the interpolating Chebyshev series (discrete orthogonality).
+        basis = np.cos(np.outer(np.arange(nodes), np.arccos(x)))
+        self.coefficients = (2 / nodes) * np.tensordot(basis, values, axes=(1, 0))
+        self.coefficients[0] /= 2
+        self.shape = aug0.shape
+
+    def __call__(self, k: FloatArray) -> FloatArray:
+        """Propagators for the mean stiffnesses ``k`` (n,) -> (n, size + 1, size + 1)."""
+        k = np.asarray(k, dtype=float)
+        if k.min() < 0 or k.max() > self.k_max:
+            raise ValueError("mesh stiffness outside the propagator table's range")
+        x = 2 * k / self.k_max - 1
+        basis = np.polynomial.chebyshev.chebvander(x, self.nodes - 1)
+        return np.tensordot(basis, self.coefficients, axes=(1, 0))
+
+
+def propagate(propagators: FloatArray, x0: FloatArray) -> FloatArray:
+    """States after each step, (steps, size), starting from ``x0``."""
+    state = np.append(x0, 1.0)
+    out = np.empty((propagators.shape[0], x0.size))
+    for n, p in enumerate(propagators):
+        state = p @ state
+        out[n] = state[:-1]
+    return out
+
+
+def periodic_state(propagators: FloatArray) -> FloatArray:
+    """State at the start of the response that is periodic over the given steps.
+
+    The system is linear and asymptotically stable, so its steady state under a periodic
+    k_t(t) is the unique periodic solution: x(T) = Phi x(0) + p = x(0), solved directly from the
+    monodromy (the product of the one-step propagators over one period).
+    """
+    monodromy = np.eye(propagators.shape[1])
+    for p in propagators:
+        monodromy = p @ monodromy
+    size = propagators.shape[1] - 1
+    return np.linalg.solve(np.eye(size) - monodromy[:-1, :-1], monodromy[:-1, -1])
+
+
+@dataclass(frozen=True)
+class Record:
+    """Sampled response: times [s] from 0 and the states (n_samples, size)."""
+
+    time: FloatArray
+    states: FloatArray
+
+
+def simulate(
+    system: LinearSystem,
+    stiffness,
+    *,
+    sample_rate: float,
+    samples: int,
+    steps_per_sample: int = 64,
+    method: Literal["periodic", "settle"] = "periodic",
+    settling_time: float = 0.0,
+) -> Record:
+    """The recorded response, sampled at ``sample_rate`` from t = 0.
+
+    ``method="periodic"`` (default) computes the steady state directly: the periodic solution
+    over one period of k_t (:func:`periodic_state`) on a grid of steps aligned with that period,
+    and each sample by one partial step from the grid point before it; there is no transient to
+    discard and one period is integrated, however long the record.  ``"settle"`` starts from
+    the static equilibrium under the mean stiffness at t = -settling_time and integrates
+    through the transient and the record.  Both use the exponential midpoint rule of
+    :class:`PropagatorTable` with steps of about 1 / (sample_rate steps_per_sample).
+
+    Parameters
+    ----------
+    stiffness
+        k_t(t) with ``period``, ``__call__`` and ``integral`` (:class:`PeriodicStiffness`).
+    """
+    period = stiffness.period
+    k_max = 1.05 * float(np.max(stiffness(np.linspace(0.0, period, 8193))))
+    times = np.arange(samples) / sample_rate
+    if method == "settle":
+        step = 1 / (sample_rate * steps_per_sample)
+        table = PropagatorTable(system, step, k_max)
+        edges = (np.arange(round(settling_time / step) + 1) - round(settling_time / step)) * step
+        x = system.static_state(float(stiffness.integral(period) / period))
+        if edges.size > 1:
+            x = propagate(table(np.diff(stiffness.integral(edges)) / step), x)[-1]
+        edges = np.arange((samples - 1) * steps_per_sample + 1) * step
+        states = propagate(table(np.diff(stiffness.integral(edges)) / step), x)
+        return Record(times, np.vstack([x, states[steps_per_sample - 1 :: steps_per_sample]]))
+
+    steps = max(1, round(period * sample_rate * steps_per_sample))
+    step = period / steps
+    edges = np.arange(steps + 1) * step
+    props = PropagatorTable(system, step, k_max)(np.diff(stiffness.integral(edges)) / step)
+    x0 = periodic_state(props)
+    grid_states = np.vstack([x0, propagate(props[:-1], x0)])  # at edges[:-1]
+    phase = np.mod(times, period)
+    j = np.minimum((phase / step).astype(int), steps - 1)
+    partial = phase - edges[j]
+    return Record(times, partial_steps(system, stiffness, grid_states[j], edges[j], partial))
+
+
+def partial_steps(
+    system: LinearSystem, stiffness, states: FloatArray, starts: FloatArray, lengths: FloatArray
+) -> FloatArray:
+    """Advance each state from ``starts`` by ``lengths`` (one exponential midpoint step each)."""
+    size = system.size
+    safe = np.where(lengths > 0, lengths, 1.0)
+    k_mean = np.where(
+        lengths > 0,
+        (stiffness.integral(starts + lengths) - stiffness.integral(starts)) / safe,
+        0.0,
+    )
+    aug = np.zeros((lengths.size, size + 1, size + 1))
+    aug[:, :size, :size] = system.a0 + k_mean[:, None, None] * system.a1
+    aug[:, :size, size] = system.b
+    props = scipy.linalg.expm(lengths[:, None, None] * aug)
+    return np.einsum("nij,nj->ni", props[:, :size, :size], states) + props[:, :size, size]
+
+
+def simulate_ivp(
+    system: LinearSystem,
+    stiffness: StiffnessFunction,
+    *,
+    sample_rate: float,
+    samples: int,
+    settling_time: float,
+    rtol: float,
+    atol: float,
+    method: str = "BDF",
+    jacobian: bool = True,
+    x0: FloatArray | None = None,
+) -> Record:
+    """The same record by :func:`scipy.integrate.solve_ivp`, by default from static equilibrium.
+
+    With ``jacobian=True`` the solver gets the analytic Jacobian A0 + k_t(t) A1; without it,
+    finite differences (the naive baseline of the benchmarks).
+    """
+    from scipy.integrate import solve_ivp  # noqa: PLC0415 (not needed on the default path)
+
+    def rhs(t, x):
+        return system.a0 @ x + float(stiffness(np.array([t]))[0]) * (system.a1 @ x) + system.b
+
+    def jac(t, _x):
+        return system.matrix(float(stiffness(np.array([t]))[0]))
+
+    if x0 is None:
+        grid = np.linspace(0.0, stiffness.period, 4096, endpoint=False)
+        x0 = system.static_state(float(np.mean(stiffness(grid))))
+    times = np.arange(samples) / sample_rate
+    solution = solve_ivp(
+        rhs,
+        (-settling_time, times[-1]),
+        x0,
+        method=method,
+        t_eval=times,
+        rtol=rtol,
+        atol=atol,
+        jac=jac if jacobian else None,
+    )
+    if not solution.success:
+        raise RuntimeError(f"solve_ivp failed: {solution.message}")
+    return Record(times, solution.y.T)

@@ -1,0 +1,199 @@
+"""One crack level end to end: stiffness row -> k_t(t) model -> 6-DOF response -> Dataset.
+
+The glue between :mod:`gearcrack.fourier` and :mod:`gearcrack.dynamics` that the workflow's
+per-level job runs; it defines the data contract of ``signals/{crack}.nc``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from gearcrack import fourier
+from gearcrack.dynamics import (
+    DOF_NAMES,
+    GearboxModel,
+    PeriodicStiffness,
+    linear_system,
+    simulate,
+    simulate_ivp,
+)
+
+DOF_ATTRS = {
+    "y1": ("m", "pinion vertical displacement y1"),
+    "y2": ("m", "gear vertical displacement y2"),
+    "theta1": ("rad", "pinion elastic rotation theta1"),
+    "theta2": ("rad", "gear elastic rotation theta2"),
+    "theta_m": ("rad", "motor elastic rotation theta_m"),
+    "theta_b": ("rad", "load elastic rotation theta_b"),
+}
+
+
+def fit_stiffness(
+    theta: np.ndarray,
+    stiffness: np.ndarray,
+    *,
+    healthy: bool,
+    mesh_frequency: float,
+    shaft_frequency: float,
+    settings: dict[str, Any],
+):
+    """The Fourier model of one level: eq 4.8 for the healthy gear, eq 4.9 otherwise.
+
+    Returns the fitted series and a Dataset of its coefficients and relative RMS errors.
+    """
+    t = theta / (2 * np.pi * shaft_frequency)
+    mesh_only = fourier.fit_mesh_series(t, stiffness, mesh_frequency, settings["mesh_harmonics"])
+    product, report = fourier.fit_product_series(
+        t,
+        stiffness,
+        mesh_frequency,
+        shaft_frequency,
+        settings["mesh_harmonics"],
+        settings["shaft_harmonics"],
+        max_sweeps=settings["max_sweeps"],
+        tolerance=settings["tolerance"],
+    )
+    used = mesh_only if healthy else product
+    r = settings["mesh_harmonics"]
+    data = xr.Dataset(
+        {
+            "mesh_coefficients_eq48": (
+                "mesh_term",
+                mesh_only.coefficients,
+                {"units": "N m-1", "long_name": "eq 4.8 coefficients [a0, a_1..a_R, b_1..b_R]"},
+            ),
+            "mesh_coefficients_eq49": (
+                "mesh_term",
+                product.mesh.coefficients,
+                {"units": "N m-1", "long_name": "eq 4.9 mesh coefficients [a0, a_r, b_r]"},
+            ),
+            "shaft_coefficients_eq49": (
+                "shaft_term",
+                product.shaft,
+                {"units": "1", "long_name": "eq 4.9 shaft coefficients [c_1..c_L, d_1..d_L]"},
+            ),
+            "fit_error_eq48": (
+                (),
+                fourier.relative_rms_error(stiffness, mesh_only(t)),
+                {"units": "1", "long_name": "relative RMS error of eq 4.8"},
+            ),
+            "fit_error_eq49": (
+                (),
+                float(report.errors[-1]),
+                {"units": "1", "long_name": "relative RMS error of eq 4.9"},
+            ),
+            "fit_sweeps_eq49": (
+                (),
+                report.iterations,
+                {"units": "1", "long_name": "alternating least squares sweeps"},
+            ),
+        },
+        coords={
+            "mesh_term": (
+                "mesh_term",
+                [f"a{i}" for i in range(r + 1)] + [f"b{i}" for i in range(1, r + 1)],
+            ),
+            "shaft_term": (
+                "shaft_term",
+                [f"c{i}" for i in range(1, settings["shaft_harmonics"] + 1)]
+                + [f"d{i}" for i in range(1, settings["shaft_harmonics"] + 1)],
+            ),
+        },
+        attrs={"form_used": "eq 4.8" if healthy else "eq 4.9"},
+    )
+    return used, data
+
+
+def simulate_level(
+    model: GearboxModel,
+    theta: np.ndarray,
+    stiffness: np.ndarray,
+    *,
+    healthy: bool,
+    n_pinion: int,
+    shaft_frequency: float,
+    dynamics: dict[str, Any],
+    fourier_settings: dict[str, Any],
+    record: dict[str, Any],
+) -> xr.Dataset:
+    """Simulate one crack level and return its signals (the ``signals/{crack}.nc`` contract)."""
+    mesh_frequency = n_pinion * shaft_frequency
+    series, fit_data = fit_stiffness(
+        theta,
+        stiffness,
+        healthy=healthy,
+        mesh_frequency=mesh_frequency,
+        shaft_frequency=shaft_frequency,
+        settings=fourier_settings,
+    )
+    if dynamics["stiffness_model"] == "fourier":
+        k_of_t = fourier.TrigSeries.from_series(series, shaft_frequency)
+    else:
+        k_of_t = PeriodicStiffness(theta, stiffness, shaft_frequency)
+    system = linear_system(model)
+    sample_rate = record["sample_rate_hz"]
+    samples = round(record["duration_s"] * sample_rate)
+    if dynamics["method"] == "bdf":
+        result = simulate_ivp(
+            system,
+            k_of_t,
+            sample_rate=sample_rate,
+            samples=samples,
+            settling_time=dynamics["settling_time_s"],
+            rtol=dynamics["rtol"],
+            atol=dynamics["atol"],
+        )
+    else:
+        result = simulate(
+            system,
+            k_of_t,
+            sample_rate=sample_rate,
+            samples=samples,
+            steps_per_sample=dynamics["steps_per_sample"],
+            method=dynamics["method"],
+            settling_time=dynamics["settling_time_s"],
+        )
+    q = system.displacements(result.states)
+    v = system.velocities(result.states)
+    data = {}
+    for i, name in enumerate(DOF_NAMES):
+        units, long_name = DOF_ATTRS[name]
+        data[name] = ("time", q[:, i], {"units": units, "long_name": long_name})
+        data[f"{name}_velocity"] = (
+            "time",
+            v[:, i],
+            {"units": f"{units} s-1", "long_name": f"velocity of {name}"},
+        )
+    deflection = q @ model.deflection_vector
+    k_t = k_of_t(result.time)
+    data["mesh_deflection"] = (
+        "time",
+        deflection,
+        {"units": "m", "long_name": "mesh deflection along the line of action"},
+    )
+    data["mesh_stiffness"] = ("time", k_t, {"units": "N m-1", "long_name": "k_t(t) as simulated"})
+    velocity_deflection = v @ model.deflection_vector
+    data["mesh_force"] = (
+        "time",
+        k_t * (deflection + model.mesh_damping_factor * velocity_deflection),
+        {"units": "N", "long_name": "mesh force F_k + F_c"},
+    )
+    signals = xr.Dataset(
+        data,
+        coords={"time": ("time", result.time, {"units": "s", "long_name": "time"})},
+        attrs={
+            "rigid_acceleration": model.rigid_acceleration,
+            "effective_load_torque": model.effective_load_torque,
+            "mesh_frequency": mesh_frequency,
+            "shaft_frequency": shaft_frequency,
+            "sample_rate": sample_rate,
+            "stiffness_model": dynamics["stiffness_model"],
+            "mesh_force_sign": model.mesh_force_sign,
+            "torque": model.torque,
+            "method": dynamics["method"],
+        },
+    )
+    return signals.merge(fit_data, combine_attrs="no_conflicts")

@@ -1,0 +1,46 @@
+# Stages 2-3: Fourier fit of k_t (eqs 4.8-4.9) and the 6-DOF simulation, one job per level.
+
+
+rule simulate:
+    input:
+        stiffness="results/{study}/stiffness.nc",
+    output:
+        "results/{study}/signals/{crack}.nc",
+    log:
+        "results/{study}/logs/simulate/{crack}.log",
+    benchmark:
+        "results/{study}/benchmarks/simulate/{crack}.tsv"
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+        settings=settings,
+        gearbox=gearbox,
+        dynamics=dynamics_settings,
+        fourier=fourier_settings,
+        record=record_settings,
+        crack="{crack}",
+    message:
+        "Simulate crack level {wildcards.crack} of study {wildcards.study}"
+    script:
+        "../scripts/simulate.py"
+
+
+rule gather_signals:
+    input:
+        stiffness="results/{study}/stiffness.nc",
+        levels=level_signals,
+    output:
+        signals="results/{study}/signals.nc",
+        fourier="results/{study}/fourier.nc",
+    log:
+        "results/{study}/logs/gather_signals.log",
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+        settings=settings,
+    message:
+        "Gather the signals and Fourier fits of study {wildcards.study}"
+    script:
+        "../scripts/gather_signals.py"
