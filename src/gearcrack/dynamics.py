@@ -84,12 +84,12 @@ class GearboxModel:
 
     @property
     def deflection_vector(self) -> FloatArray:
-        """g with delta = g.q (eq 4.4)."""
+        """G with delta = g.q (eq 4.4)."""
         return np.array([-1.0, 1.0, self.base_radius_pinion, -self.base_radius_gear, 0.0, 0.0])
 
     @property
     def mesh_force_direction(self) -> FloatArray:
-        """h with the mesh's generalized force -h F; h = g is Newton-consistent."""
+        """H with the mesh's generalized force -h F; h = g is Newton-consistent."""
         h = self.deflection_vector.copy()
         if self.mesh_force_sign == "printed":
             h[1] = -h[1]  # eq 4.1 prints +F on the gear as well

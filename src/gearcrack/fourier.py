@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg import solve
 
 FloatArray = NDArray[np.float64]
 
@@ -125,8 +126,7 @@ def fit_product_series(
 
 
 def _weighted_lstsq(basis: FloatArray, weight: FloatArray, target: FloatArray) -> FloatArray:
-    """argmin_x ||weight * (basis x) - target|| by the normal equations (basis is well conditioned)."""
-    from scipy.linalg import solve  # noqa: PLC0415 (scipy only for the fits)
+    """argmin_x ||weight (basis x) - target|| by the normal equations (well conditioned)."""
 
     design = weight[:, None] * basis
     return solve(design.T @ design, design.T @ target, assume_a="pos")

@@ -1,0 +1,188 @@
+"""Helpers shared by the chapter-4 figures: level selection, spectra, markers, stacked panels."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib.pyplot as plt
+import numpy as np
+import xarray as xr
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import NDArray
+
+NM = 1e9  # metres to nanometres
+UM = 1e6  # metres to micrometres
+HEALTHY = "0.55"  # colour of the healthy reference curves
+
+
+def nearest_level(dataset: xr.Dataset, target: float) -> int:
+    """Index along ``crack_level`` of the level nearest to ``target`` [percent]."""
+    levels = dataset["crack_level"].to_numpy()
+    return int(np.argmin(np.abs(levels - target)))
+
+
+def level_label(dataset: xr.Dataset, index: int) -> str:
+    """``crack level 52.56 %`` (``healthy (0 %)`` for the uncracked gear)."""
+    level = float(dataset["crack_level"][index])
+    return "healthy (0 %)" if level == 0 else f"crack level {level:.2f} %"
+
+
+def amplitude_spectrum(
+    signal: NDArray[np.float64], sample_rate: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Single-sided amplitude spectrum of the mean-removed ``signal``.
+
+    Parameters
+    ----------
+    signal
+        Uniformly sampled values (any unit).
+    sample_rate
+        Samples per second [Hz].
+
+    Returns
+    -------
+    frequency, amplitude
+        Bin frequencies 0 .. fs/2 [Hz] (spacing fs/N) and the amplitude of each bin in the
+        signal's unit: a sinusoid A cos(2 pi f t) whose f is a bin frequency gives A at f.
+    """
+    x = np.asarray(signal, dtype=float)
+    n = x.size
+    spectrum = np.abs(np.fft.rfft(x - x.mean())) / n
+    spectrum[1 : (n + 1) // 2] *= 2  # fold the negative frequencies (not DC or Nyquist)
+    return np.fft.rfftfreq(n, 1 / sample_rate), spectrum
+
+
+def folded_frequency(frequency: NDArray[np.float64] | float, sample_rate: float):
+    """Where a component at ``frequency`` appears after sampling at ``sample_rate`` (aliasing)."""
+    return np.abs((np.asarray(frequency) + sample_rate / 2) % sample_rate - sample_rate / 2)
+
+
+def alias_orders(
+    mesh_frequency: float, sample_rate: float, band: tuple[float, float], max_order: int = 60
+) -> list[tuple[int, float]]:
+    """Mesh harmonics k fm above Nyquist whose aliases fall inside ``band`` [Hz]: (k, f_alias)."""
+    nyquist = sample_rate / 2
+    out = []
+    for k in range(1, max_order + 1):
+        if k * mesh_frequency <= nyquist:
+            continue
+        alias = float(folded_frequency(k * mesh_frequency, sample_rate))
+        if band[0] <= alias <= band[1]:
+            out.append((k, alias))
+    return out
+
+
+def mark_harmonics(ax: Axes, mesh_frequency: float, orders: Sequence[int]) -> None:
+    """Dashed vertical lines at k fm, labelled ``k fm`` along the top of the axes."""
+    for k in orders:
+        ax.axvline(k * mesh_frequency, color="C2", ls="--", lw=0.8, alpha=0.7, zorder=0)
+        ax.text(
+            k * mesh_frequency,
+            1.01,
+            f"{k}$f_m$" if k > 1 else "$f_m$",
+            transform=ax.get_xaxis_transform(),
+            ha="center",
+            va="bottom",
+            fontsize=8,
+            color="C2",
+        )
+    ax.axvline(np.nan, color="C2", ls="--", lw=0.8, label=r"mesh harmonics $k f_m$")
+
+
+def cracked_tooth_times(
+    stiffness: xr.Dataset, shaft_frequency: float, t_end: float
+) -> NDArray[np.float64]:
+    """Times in [0, t_end] [s] at which the cracked pinion tooth enters mesh, once a revolution."""
+    first = stiffness.attrs["cracked_tooth_mesh_start"] / (2 * np.pi * shaft_frequency)
+    n = np.arange(int(np.floor(t_end * shaft_frequency)) + 2)
+    times = first + n / shaft_frequency
+    return times[times <= t_end]
+
+
+def stacked_levels(
+    signals: xr.Dataset, stiffness: xr.Dataset, targets: Sequence[float], title: str
+) -> Figure:
+    """y1 - mean at the crack levels nearest ``targets``, one panel each, one shared y scale.
+
+    Each panel carries the healthy signal in grey and dotted lines where the cracked tooth enters
+    mesh (``cracked_tooth_mesh_start`` of ``stiffness`` and the shaft frequency of ``signals``).
+    """
+    indices = list(dict.fromkeys(nearest_level(signals, target) for target in targets))
+    time = signals["time"].to_numpy()
+    f1 = float(signals.attrs["shaft_frequency"])
+    y1 = signals["y1"].to_numpy()
+    healthy_index = nearest_level(signals, 0.0)
+    healthy = y1[healthy_index] - y1[healthy_index].mean()
+    entries = cracked_tooth_times(stiffness, f1, time[-1])
+    fig, axes = plt.subplots(
+        len(indices),
+        1,
+        figsize=(8, 1.7 * len(indices) + 1.2),
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+    axes = axes[:, 0]
+    for ax, i in zip(axes, indices, strict=True):
+        deviation = y1[i] - y1[i].mean()
+        if i != healthy_index:
+            ax.plot(time, healthy * NM, color=HEALTHY, lw=0.8, label="healthy")
+        ax.plot(time, deviation * NM, color="C0", lw=0.9, label="$y_1$ − mean")
+        for j, t in enumerate(entries):
+            ax.axvline(
+                t, color="C3", ls=":", lw=1.2, label="cracked tooth enters mesh" if j == 0 else None
+            )
+        ptp = np.ptp(deviation) * NM
+        ax.set_title(f"{level_label(signals, i)}: peak-to-peak {ptp:.0f} nm", loc="left")
+        ax.set_ylabel("$y_1$ − mean [nm]")
+    axes[-1].set_xlabel("time t [s]")
+    axes[-1].set_xlim(time[0], time[-1])
+    handles, labels = [], []
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            if label not in labels:
+                handles.append(handle)
+                labels.append(label)
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels))
+    mean = float(np.mean(y1[indices].mean(axis=1))) * UM
+    fig.suptitle(
+        f"{title}\n(static mean of $y_1$ ≈ {mean:.3f} µm removed; cracked tooth every "
+        f"$1/f_1$ = {1 / f1:.4f} s)"
+    )
+    return fig
+
+
+def spectrum_axes(ax: Axes, sample_rate: float) -> None:
+    """Labels and limits of a 0 .. Nyquist amplitude-spectrum panel."""
+    ax.set(
+        xlabel="frequency [Hz]",
+        ylabel="amplitude of $y_1$ [nm]",
+        xlim=(0, sample_rate / 2),
+    )
+    ax.set_ylim(bottom=0)
+
+
+def sideband_band(
+    frequency: NDArray[np.float64],
+    amplitude: NDArray[np.float64],
+    mesh_frequency: float,
+    shaft_frequency: float,
+    max_order: int,
+) -> tuple[int, float]:
+    """The interval [k fm, (k+1) fm] with the largest summed sideband amplitude: (k, sum).
+
+    Sidebands are the bins at k fm + n f1 (0 < n < fm/f1), excluding the harmonics themselves.
+    """
+    offset = np.round(frequency % mesh_frequency, 6)
+    on_grid = np.isclose(offset % shaft_frequency, 0) | np.isclose(
+        offset % shaft_frequency, shaft_frequency
+    )
+    harmonic = np.isclose(offset, 0) | np.isclose(offset, mesh_frequency)
+    sums = []
+    for k in range(max_order):
+        band = (frequency > k * mesh_frequency) & (frequency < (k + 1) * mesh_frequency)
+        sums.append(float(amplitude[band & on_grid & ~harmonic].sum()))
+    best = int(np.argmax(sums))
+    return best, sums[best]

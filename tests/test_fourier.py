@@ -1,0 +1,98 @@
+"""Fourier models of k_t (eqs 4.8-4.9) and the trigonometric series used by the simulation."""
+
+import numpy as np
+import pytest
+
+from gearcrack.fourier import (
+    MeshSeries,
+    ProductSeries,
+    TrigSeries,
+    fit_mesh_series,
+    fit_product_series,
+    relative_rms_error,
+)
+from gearcrack.stiffness import Crack, mesh_stiffness
+
+from .conftest import CRACK_ANGLE
+
+F1, N1 = 30.0, 19
+FM = N1 * F1
+
+
+@pytest.fixture(scope="module")
+def stiffness_rows(thesis_pair):
+    cracks = [Crack(0, 0, CRACK_ANGLE), Crack(thesis_pair.q1_max(CRACK_ANGLE), 2.3e-3, CRACK_ANGLE)]
+    theta, k = mesh_stiffness(thesis_pair, cracks, samples_per_mesh=100)
+    return theta / (2 * np.pi * F1), k
+
+
+def test_eq48_least_squares_equals_discrete_fourier_coefficients(stiffness_rows):
+    t, k = stiffness_rows
+    series = fit_mesh_series(t, k[0], FM, 40)
+    spectrum = np.fft.rfft(k[0]) / k[0].size
+    mesh_bins = N1 * np.arange(1, 41)
+    np.testing.assert_allclose(series.coefficients[0] / 2, spectrum[0].real, rtol=1e-12)
+    np.testing.assert_allclose(
+        series.coefficients[1:41], 2 * spectrum[mesh_bins].real, atol=1e-9 * k.max()
+    )
+    np.testing.assert_allclose(
+        series.coefficients[41:], -2 * spectrum[mesh_bins].imag, atol=1e-9 * k.max()
+    )
+
+
+def test_eq48_error_falls_with_harmonics(stiffness_rows):
+    t, k = stiffness_rows
+    errors = [relative_rms_error(k[0], fit_mesh_series(t, k[0], FM, r)(t)) for r in (5, 10, 40)]
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 0.03  # the jumps of k_t leave Gibbs ringing: about 2 % at R = 40
+
+
+def test_eq49_recovers_a_product_form_signal():
+    t = np.arange(3800) / 3800 / F1
+    mesh = MeshSeries(np.array([2e9, 1e8, 5e7, 2e7, -3e7]), FM)
+    shaft = np.zeros(2 * 5)
+    shaft[[0, 2, 7]] = [-0.05, 0.02, 0.01]
+    truth = ProductSeries(mesh, shaft, F1)(t)
+    series, report = fit_product_series(t, truth, FM, F1, 2, 5, max_sweeps=200, tolerance=1e-12)
+    assert report.errors[-1] < 1e-6 * report.errors[0]
+    np.testing.assert_allclose(series(t), truth, rtol=1e-6)
+
+
+def test_eq49_never_worse_than_eq48_and_monotone(stiffness_rows):
+    t, k = stiffness_rows
+    _, healthy_report = fit_product_series(t, k[0], FM, F1, 40, 80)
+    series, cracked_report = fit_product_series(t, k[1], FM, F1, 40, 80)
+    for report in (healthy_report, cracked_report):
+        assert np.all(np.diff(report.errors) <= 1e-15)
+    # The crack is a once-per-revolution event that eq 4.8 cannot represent.
+    assert cracked_report.errors[0] > 3 * cracked_report.errors[-1]
+    assert relative_rms_error(k[1], series(t)) == pytest.approx(cracked_report.errors[-1])
+
+
+def test_eq49_at_zero_crack_is_eq48(stiffness_rows):
+    t, k = stiffness_rows
+    series, _ = fit_product_series(t, k[0], FM, F1, 40, 80)
+    eq48 = fit_mesh_series(t, k[0], FM, 40)
+    assert np.max(np.abs(series(t) - eq48(t))) < 0.02 * k[0].max()
+
+
+def test_trig_series_matches_the_series_and_integrates_exactly(stiffness_rows):
+    t, k = stiffness_rows
+    product, _ = fit_product_series(t, k[1], FM, F1, 40, 80)
+    trig = TrigSeries.from_series(product, F1)
+    np.testing.assert_allclose(trig(t[:400]), product(t[:400]), rtol=1e-10)
+    h = 1e-8
+    points = np.linspace(0.001, 0.03, 50)
+    derivative = (trig.integral(points + h) - trig.integral(points - h)) / (2 * h)
+    np.testing.assert_allclose(derivative, trig(points), rtol=1e-5)
+    period = 1 / F1
+    # Over a whole period only the mean survives: the mean of the sampled product series.
+    assert trig.integral(np.array(period)) == pytest.approx(np.mean(product(t)) * period, rel=1e-12)
+    assert trig.integral(np.array(2 * period)) == pytest.approx(
+        2 * trig.integral(np.array(period)), rel=1e-12
+    )
+
+
+def test_trig_series_rejects_non_integer_ratio():
+    with pytest.raises(ValueError, match="whole multiple"):
+        TrigSeries.from_series(MeshSeries(np.array([1.0, 0.5, 0.2]), 100.0), 30.0)
