@@ -60,3 +60,32 @@ study_settings:
     record:
       sample_rate_hz: 10000  # 0.1 ms sampling (section 4.2)
       duration_s: 0.1  # 1000 samples, 3 revolutions at 30 Hz
+
+  # A second, metric gearbox on a coarse crack grid (run end to end by the test suite):
+  #   snakemake -j2 --config 'studies=[example_metric]'
+  example_metric:
+    gearbox: config/gearboxes/example_metric.yaml
+    crack:
+      angle_deg: 45
+      q1_step_m: 5.0e-4
+      q2_step_m: 5.0e-4
+      q2_max_fraction: 0.6
+      extra_levels_percent: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+      sample_cracks_m: [[1.0e-3, 0], [2.2e-3, 0], [2.58e-3, 0.6e-3], [2.58e-3, 1.4e-3]]
+      cracked_tooth: 12
+    stiffness:
+      samples_per_mesh: 200
+      quadrature_nodes: 48
+      min_section_fraction: 0.0
+    fourier:
+      mesh_harmonics: 40
+      shaft_harmonics: 80
+    dynamics:
+      stiffness_model: fourier
+      mesh_force_sign: printed
+      torque: as_printed
+      method: periodic
+      steps_per_sample: 64
+    record:
+      sample_rate_hz: 20000  # Nyquist 10 kHz above 8 f_m = 5 kHz
+      duration_s: 0.12  # 3 revolutions at 25 Hz

@@ -152,11 +152,24 @@ class Study:
 
 
 def schema_errors(data: dict[str, Any], schema_path: str | Path, source: str) -> list[str]:
-    """Messages ``source: key.path: reason`` for every violation of a JSON schema (YAML file)."""
+    """Messages ``source: key.path: reason`` for every violation of a JSON schema (YAML file).
+
+    Missing optional keys are filled in ``data`` with the schema's defaults.
+    """
     import jsonschema  # noqa: PLC0415 (only needed when loading a workflow configuration)
 
     schema = load_yaml(schema_path)
-    validator = jsonschema.Draft202012Validator(schema)
+    base = jsonschema.Draft202012Validator
+    check_properties = base.VALIDATORS["properties"]
+
+    def fill_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for key, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub:
+                    instance.setdefault(key, sub["default"])
+        yield from check_properties(validator, properties, instance, schema)
+
+    validator = jsonschema.validators.extend(base, {"properties": fill_defaults})(schema)
     messages = []
     for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
         where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
@@ -164,10 +177,36 @@ def schema_errors(data: dict[str, Any], schema_path: str | Path, source: str) ->
     return messages
 
 
+def check_config(data: dict[str, Any], source: str, schema_path: str | Path) -> None:
+    """Raise :class:`ConfigError` listing every schema violation of ``data``."""
+    problems = schema_errors(data, schema_path, source)
+    if problems:
+        raise ConfigError("\n".join(problems))
+
+
+def load_workflow(
+    workflow_config: dict[str, Any], root: str | Path
+) -> tuple[dict[str, Study], list[str]]:
+    """The workflow's entry point: check ``config.yaml``'s content and load every listed study.
+
+    Returns the studies and the warnings; raises :class:`ConfigError` with every problem.
+    """
+    root = Path(root)
+    check_config(workflow_config, "config", root / "workflow/schemas/config.schema.yaml")
+    warnings: list[str] = []
+    return load_studies(workflow_config, root, "workflow/schemas", warnings), warnings
+
+
 def load_studies(
-    workflow_config: dict[str, Any], root: str | Path, schema_dir: str | Path
+    workflow_config: dict[str, Any],
+    root: str | Path,
+    schema_dir: str | Path,
+    warnings: list[str] | None = None,
 ) -> dict[str, Study]:
     """Load, validate and check every study listed in ``studies``.
+
+    Legal but suspicious inputs are appended to ``warnings`` (when given), each naming its
+    consequence.
 
     Raises
     ------
@@ -185,11 +224,11 @@ def load_studies(
             )
             continue
         settings = workflow_config["study_settings"][name]
-        gearbox_path = root / settings["gearbox"]
+        where = f"config: study_settings.{name}"
         try:
-            gearbox = load_yaml(gearbox_path)
+            gearbox = load_yaml(root / settings["gearbox"])
         except ConfigError as err:
-            problems.append(f"config: study_settings.{name}.gearbox: {err}")
+            problems.append(f"{where}.gearbox: {err}")
             continue
         found = schema_errors(
             gearbox, Path(root) / schema_dir / "gearbox.schema.yaml", settings["gearbox"]
@@ -205,19 +244,119 @@ def load_studies(
         try:
             levels = crack_grid(pair, settings["crack"])
         except ConfigError as err:
-            problems.append(f"config: study_settings.{name}.{err}")
+            problems.append(f"{where}.{err}")
             continue
-        studies[name] = Study(name, settings, gearbox, pair, levels)
+        study = Study(name, settings, gearbox, pair, levels)
+        errors, cautions = study_problems(study)
+        problems += [f"{where}.{e}" for e in errors]
+        if warnings is not None:
+            warnings += [f"{name}: {c}" for c in cautions]
+        if not errors:
+            studies[name] = study
     if problems:
         raise ConfigError("\n".join(problems))
     return studies
+
+
+def study_problems(study: Study) -> tuple[list[str], list[str]]:
+    """Physical errors and warnings of a study that its schema cannot express.
+
+    Errors are ``key.path: reason`` relative to the study's settings, or start with the
+    gearbox file's name; warnings name the consequence.
+    """
+    settings, pair, gearbox = study.settings, study.pair, study.gearbox
+    errors: list[str] = []
+    warnings: list[str] = []
+    box = settings["gearbox"]
+    angle = math.radians(settings["crack"]["angle_deg"])
+    q1_max = pair.q1_max(angle)
+    deepest = max(level.crack.q2 for level in study.levels)
+    cracks = [("crack", deepest)] + [
+        (f"crack.sample_cracks_m[{i}]", q2)
+        for i, (_, q2) in enumerate(settings["crack"].get("sample_cracks_m", []))
+    ]
+    for key, q2 in cracks:
+        if q2 >= q1_max:
+            errors.append(
+                f"{key}: q2 = {q2 * 1e3:.2f} mm reaches q1_max = {q1_max * 1e3:.2f} mm: the "
+                "cracked section h_x - h_c2 (eq 3.43) vanishes everywhere and the tooth is "
+                "severed, beyond what the crack model describes"
+            )
+    if 0 < deepest < q1_max and pair.crack_leaves_tooth(deepest, angle):
+        warnings.append(
+            f"the straight crack path at q2 = {deepest * 1e3:.2f} mm would end outside the "
+            "tooth flank; the model (like the thesis's) tracks only the crack's depth across "
+            "the tooth, h_c2 = q2 sin(nu), not its height, so it still runs"
+        )
+    for i, (q1, q2) in enumerate(settings["crack"].get("sample_cracks_m", [])):
+        if q2 == 0 and q1 > q1_max:
+            errors.append(
+                f"crack.sample_cracks_m[{i}]: q1 = {q1 * 1e3:.2f} mm exceeds q1_max = "
+                f"{q1_max * 1e3:.2f} mm (give q2 > 0 for a longer crack)"
+            )
+    if settings["crack"].get("cracked_tooth", 0) >= pair.n_pinion:
+        errors.append(
+            f"crack.cracked_tooth: {settings['crack']['cracked_tooth']} is not a tooth of a "
+            f"{pair.n_pinion}-tooth pinion (0 to {pair.n_pinion - 1})"
+        )
+    f1 = shaft_frequency(gearbox)
+    fm = pair.n_pinion * f1
+    record = settings["record"]
+    fs = record["sample_rate_hz"]
+    if record["duration_s"] < 1 / f1:
+        errors.append(
+            f"record.duration_s: {record['duration_s']} s is shorter than one shaft revolution "
+            f"(1/f1 = {1 / f1:.4g} s): a once-per-revolution crack would be missed"
+        )
+    if fm >= fs / 2:
+        errors.append(
+            f"record.sample_rate_hz: {fs} Hz does not resolve the mesh frequency "
+            f"f_m = {fm:.4g} Hz (Nyquist {fs / 2:.4g} Hz)"
+        )
+    samples = record["duration_s"] * fs
+    if not math.isclose(samples, round(samples), abs_tol=1e-6):
+        errors.append(f"record: duration_s x sample_rate_hz = {samples:g} is not a whole number")
+    revolutions = record["duration_s"] * f1
+    if not math.isclose(revolutions, round(revolutions), rel_tol=0, abs_tol=1e-6):
+        warnings.append(
+            f"the record holds {revolutions:.3f} shaft revolutions, not a whole number: "
+            "spectra leak between bins and shaft-order sidebands smear"
+        )
+    harmonics = settings["fourier"]
+    samples_per_rev = pair.n_pinion * settings["stiffness"]["samples_per_mesh"]
+    if 2 * harmonics["mesh_harmonics"] + 1 > settings["stiffness"]["samples_per_mesh"]:
+        errors.append(
+            f"fourier.mesh_harmonics: {harmonics['mesh_harmonics']} mesh harmonics need more "
+            f"than {2 * harmonics['mesh_harmonics']} stiffness samples per mesh period "
+            f"(stiffness.samples_per_mesh = {settings['stiffness']['samples_per_mesh']})"
+        )
+    if 2 * harmonics["shaft_harmonics"] + 1 > samples_per_rev:
+        errors.append(
+            f"fourier.shaft_harmonics: {harmonics['shaft_harmonics']} shaft harmonics need more "
+            f"than {2 * harmonics['shaft_harmonics']} stiffness samples per revolution"
+        )
+    operation = gearbox["operation"]
+    balanced = operation["motor_torque_n_m"] * pair.gear_ratio
+    if not math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
+        consequence = (
+            "the drive decelerates uniformly (dynamics.torque: as_printed adds its d'Alembert "
+            "loads, changing the transmitted load)"
+            if settings["dynamics"]["torque"] == "as_printed"
+            else "dynamics.torque: balanced replaces it by M1 N2/N1"
+        )
+        warnings.append(
+            f"{box}: operation: load torque {operation['load_torque_n_m']} N m does not balance "
+            f"the motor torque through the ratio {pair.n_gear}/{pair.n_pinion} "
+            f"({balanced:.4g} N m): {consequence}"
+        )
+    return errors, warnings
 
 
 def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, Any]):
     """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings."""
     from gearcrack.dynamics import GearboxModel  # noqa: PLC0415 (keeps the Snakefile light)
 
-    masses, supports = gearbox["masses"], gearbox["supports"]
+    masses, supports = resolve_masses(gearbox, pair), gearbox["supports"]
     operation = gearbox["operation"]
     return GearboxModel(
         pinion_mass=masses["pinion_mass_kg"],
@@ -242,6 +381,25 @@ def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, A
         mesh_force_sign=dynamics["mesh_force_sign"],
         torque=dynamics["torque"],
     )
+
+
+def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
+    """The six masses and inertias, given or derived from ``density_kg_per_m3``.
+
+    Derived: pinion and gear are solid steel discs of their pitch radius r and the face width
+    b: m = rho pi r^2 b, I = m r^2 / 2.  Motor and load inertias are always given.
+    """
+    masses = dict(gearbox["masses"])
+    if "density_kg_per_m3" in masses:
+        rho = masses.pop("density_kg_per_m3")
+        for name, radius in (
+            ("pinion", pair.pitch_radius_pinion),
+            ("gear", pair.pitch_radius_gear),
+        ):
+            mass = rho * math.pi * radius**2 * pair.face_width
+            masses[f"{name}_mass_kg"] = mass
+            masses[f"{name}_inertia_kg_m2"] = mass * radius**2 / 2
+    return masses
 
 
 def shaft_frequency(gearbox: dict[str, Any]) -> float:

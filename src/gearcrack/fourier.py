@@ -127,7 +127,6 @@ def fit_product_series(
 
 def _weighted_lstsq(basis: FloatArray, weight: FloatArray, target: FloatArray) -> FloatArray:
     """argmin_x ||weight (basis x) - target|| by the normal equations (well conditioned)."""
-
     design = weight[:, None] * basis
     return solve(design.T @ design, design.T @ target, assume_a="pos")
 

@@ -220,6 +220,24 @@ class GearPair:
         """Crack length through the whole tooth, 2 q1_max (7.8 mm in the thesis) [m]."""
         return 2 * self.q1_max(crack_angle)
 
+    def half_thickness_at_height(self, height: float) -> float:
+        """Pinion half thickness h_x at ``height`` above the base circle (eq 3.7 inverted) [m].
+
+        Zero above the tip: a point there is outside the tooth.
+        """
+        alpha = np.linspace(-self.alpha1_end, self.alpha2_pinion, 2001)
+        rb, a2 = self.base_radius_pinion, self.alpha2_pinion
+        x = rb * (np.cos(alpha) - (a2 - alpha) * np.sin(alpha) - np.cos(a2))
+        h = rb * (np.sin(alpha) + (a2 - alpha) * np.cos(alpha))
+        if height > x[0]:
+            return 0.0
+        return float(np.interp(height, x[::-1], h[::-1]))
+
+    def crack_leaves_tooth(self, q2: float, crack_angle: float) -> bool:
+        """Whether a crack through the centre line (q1_max, then q2) ends outside the tooth."""
+        height = (self.q1_max(crack_angle) + q2) * math.cos(crack_angle)
+        return q2 * math.sin(crack_angle) >= self.half_thickness_at_height(height)
+
     # --- checks ----------------------------------------------------------------------------
     def problems(self) -> list[str]:
         """Reasons why this pair cannot be modelled, as sentences; empty when it can."""

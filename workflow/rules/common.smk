@@ -5,13 +5,15 @@ from snakemake.utils import validate
 
 from gearcrack import config as gc
 
-validate(config, "../schemas/config.schema.yaml")
-
+# A user's mistake is reported before any job runs: each problem with the file, the key and
+# the reason, no traceback, non-zero exit; gc.load_workflow also fills the schema's defaults.
 try:
-    STUDIES = gc.load_studies(config, workflow.basedir, "workflow/schemas")
+    STUDIES, CONFIG_WARNINGS = gc.load_workflow(config, workflow.basedir)
+    validate(config, "../schemas/config.schema.yaml")
 except gc.ConfigError as error:
-    # A user's mistake: say what and where, without a traceback, before any job runs.
     sys.exit(f"Configuration error:\n{error}")
+for warning in CONFIG_WARNINGS:
+    print(f"Configuration warning: {warning}", file=sys.stderr)
 
 
 wildcard_constraints:

@@ -37,11 +37,24 @@ properties:
       youngs_modulus_pa: {$ref: "#/$defs/positive"}
       poisson_ratio: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
   masses:
+    description: >-
+      Either all six masses and inertias, or density_kg_per_m3 (pinion and gear as solid discs
+      of their pitch radius and the face width) with the motor and load inertias.
     type: object
     additionalProperties: false
-    required: [pinion_mass_kg, gear_mass_kg, pinion_inertia_kg_m2, gear_inertia_kg_m2,
-               motor_inertia_kg_m2, load_inertia_kg_m2]
+    required: [motor_inertia_kg_m2, load_inertia_kg_m2]
+    oneOf:
+      - required: [pinion_mass_kg, gear_mass_kg, pinion_inertia_kg_m2, gear_inertia_kg_m2]
+        not: {required: [density_kg_per_m3]}
+      - required: [density_kg_per_m3]
+        not:
+          anyOf:
+            - required: [pinion_mass_kg]
+            - required: [gear_mass_kg]
+            - required: [pinion_inertia_kg_m2]
+            - required: [gear_inertia_kg_m2]
     properties:
+      density_kg_per_m3: {$ref: "#/$defs/positive"}
       pinion_mass_kg: {$ref: "#/$defs/positive"}
       gear_mass_kg: {$ref: "#/$defs/positive"}
       pinion_inertia_kg_m2: {$ref: "#/$defs/positive"}

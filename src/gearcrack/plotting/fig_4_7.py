@@ -1,0 +1,18 @@
+"""Figure 4.7: pinion vertical displacement y1 at early crack levels (nearest 0-40 %)."""
+
+import xarray as xr
+from matplotlib.figure import Figure
+
+from gearcrack.plotting._common import stacked_levels
+
+TARGETS = (0.0, 10.0, 20.0, 30.0, 40.0)  # [percent]; the nearest computed levels are shown
+
+
+def make_figure(signals: xr.Dataset, stiffness: xr.Dataset) -> Figure:
+    """y1 minus its mean at the levels nearest ``TARGETS``, stacked on one y scale."""
+    return stacked_levels(
+        signals,
+        stiffness,
+        TARGETS,
+        "Pinion vertical displacement $y_1$ with a cracked pinion tooth: early crack levels",
+    )

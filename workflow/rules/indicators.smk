@@ -1,0 +1,26 @@
+# Stage 4: residual signals, time- and frequency-domain indicators and the earliest-detection
+# table (thesis ch. 5).
+
+
+rule indicators:
+    input:
+        signals="results/{study}/signals.nc",
+    output:
+        residuals="results/{study}/residuals.nc",
+        indicators="results/{study}/indicators.nc",
+        detection_csv="results/{study}/detection.csv",
+        detection_md="results/{study}/detection.md",
+    log:
+        "results/{study}/logs/indicators.log",
+    benchmark:
+        "results/{study}/benchmarks/indicators.tsv"
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+        settings=settings,
+        analysis=analysis_settings,
+    message:
+        "Residual signals, indicators and detection levels of study {wildcards.study}"
+    script:
+        "../scripts/indicators.py"

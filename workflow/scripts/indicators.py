@@ -1,0 +1,31 @@
+"""Residual signals, indicators and earliest detection (thesis ch. 5) -> residuals.nc, ...
+
+Run by Snakemake (rule ``indicators``); the analysis settings arrive through
+``snakemake.params.analysis`` (see :mod:`gearcrack.analysis`).
+"""
+
+import sys
+
+import xarray as xr
+
+from gearcrack import analysis, io
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
+
+params = snakemake.params
+settings = analysis.resolve_settings(params.analysis)
+provenance = io.provenance(params.settings, params.study)
+signals = xr.load_dataset(snakemake.input.signals, engine="netcdf4")
+residuals = analysis.residual_signals(signals, settings)
+indicators = analysis.indicator_dataset(signals, residuals, settings)
+rows = analysis.detection_table(indicators, settings)
+residuals.attrs.update(provenance)
+indicators.attrs.update(provenance)
+io.write_netcdf(residuals, snakemake.output.residuals)
+io.write_netcdf(indicators, snakemake.output.indicators)
+analysis.write_detection_csv(rows, snakemake.output.detection_csv)
+analysis.write_detection_markdown(
+    rows,
+    snakemake.output.detection_md,
+    title=f"Earliest detection level of each indicator, study {params.study} (cf. Table 5.1)",
+)
