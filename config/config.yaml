@@ -82,8 +82,10 @@ study_settings:
       shaft_harmonics: 80
     dynamics:
       stiffness_model: fourier
-      mesh_force_sign: printed
-      torque: as_printed
+      # The printed sign is non-conservative and makes this lightly damped gearbox flutter
+      # (unstable); the Newton-consistent model is stable.
+      mesh_force_sign: newton
+      torque: balanced
       method: periodic
       steps_per_sample: 64
     record:

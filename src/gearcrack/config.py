@@ -335,6 +335,7 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             f"fourier.shaft_harmonics: {harmonics['shaft_harmonics']} shaft harmonics need more "
             f"than {2 * harmonics['shaft_harmonics']} stiffness samples per revolution"
         )
+    errors += _stability_problems(study)
     operation = gearbox["operation"]
     balanced = operation["motor_torque_n_m"] * pair.gear_ratio
     if not math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
@@ -350,6 +351,24 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             f"({balanced:.4g} N m): {consequence}"
         )
     return errors, warnings
+
+
+def _stability_problems(study: Study) -> list[str]:
+    """An error if the model is unstable at the pair's mean healthy mesh stiffness."""
+    from gearcrack.dynamics import linear_system  # noqa: PLC0415 (keeps the Snakefile light)
+    from gearcrack.stiffness import mesh_stiffness  # noqa: PLC0415
+
+    _, k = mesh_stiffness(study.pair, [Crack(0.0, 0.0, math.pi / 4)], samples_per_mesh=20)
+    system = linear_system(gearbox_model(study.gearbox, study.pair, study.settings["dynamics"]))
+    rate = system.growth_rate(float(k.mean()))
+    if rate < 0:
+        return []
+    return [
+        f"dynamics.mesh_force_sign: with '{study.settings['dynamics']['mesh_force_sign']}' the "
+        f"model of {study.settings['gearbox']} is unstable (a mode grows at {rate:.3g} 1/s at "
+        "the mean mesh stiffness): the printed sign makes the mesh force non-conservative, "
+        "which only strong damping (like the thesis's Table 4.1) keeps stable; use 'newton'"
+    ]
 
 
 def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, Any]):

@@ -42,6 +42,10 @@ StiffnessFunction = Callable[[FloatArray], FloatArray]
 DOF_NAMES = ("y1", "y2", "theta1", "theta2", "theta_m", "theta_b")
 
 
+class UnstableError(ValueError):
+    """The linear model has a growing mode: no periodic steady state exists."""
+
+
 @dataclass(frozen=True)
 class GearboxModel:
     """Parameters of eqs 4.1-4.7 (Table 4.1), SI units."""
@@ -168,6 +172,10 @@ class LinearSystem:
     def matrix(self, k: float) -> FloatArray:
         """A(k) = A0 + k A1, the analytic Jacobian."""
         return self.a0 + k * self.a1
+
+    def growth_rate(self, k: float) -> float:
+        """Largest real part of the eigenvalues of A(k) [1/s]; >= 0 means unstable at k."""
+        return float(np.max(np.linalg.eigvals(self.matrix(k)).real))
 
     def static_state(self, k: float) -> FloatArray:
         """Equilibrium state under constant mesh stiffness ``k``: A(k) x + b = 0."""
@@ -318,6 +326,13 @@ def periodic_state(propagators: FloatArray) -> FloatArray:
     for p in propagators:
         monodromy = p @ monodromy
     size = propagators.shape[1] - 1
+    radius = float(np.max(np.abs(np.linalg.eigvals(monodromy[:-1, :-1]))))
+    if radius >= 1:
+        raise UnstableError(
+            f"the gearbox model is unstable: a disturbance grows by a factor {radius:.3g} per "
+            "period, so it has no steady state (with mesh_force_sign 'printed' the mesh "
+            "force is non-conservative and can flutter unless damping is large)"
+        )
     return np.linalg.solve(np.eye(size) - monodromy[:-1, :-1], monodromy[:-1, -1])
 
 

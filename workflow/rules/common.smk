@@ -72,6 +72,14 @@ FIGURE_DATA = {
     "fig_3_2": ["stiffness"],
     "fig_3_7": ["stiffness"],
     "fig_3_12": ["stiffness"],
+    "fig_4_3": ["stiffness", "signals", "fourier"],
+    "fig_4_4": ["signals"],
+    "fig_4_5": ["signals"],
+    "fig_4_6": ["signals", "fourier"],
+    "fig_4_7": ["signals", "stiffness"],
+    "fig_4_8": ["signals", "stiffness"],
+    "fig_4_9": ["signals"],
+    "fig_4_10": ["signals"],
 }
 FIGURES = list(FIGURE_DATA)
 

@@ -6,6 +6,7 @@ rule figure:
     input:
         unpack(figure_data),
         code="src/gearcrack/plotting/{fig}.py",
+        shared="src/gearcrack/plotting/_common.py",
     output:
         "results/{study}/figures/{fig}.png",
     log:

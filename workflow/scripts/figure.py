@@ -16,6 +16,6 @@ module = importlib.import_module(f"gearcrack.plotting.{snakemake.params.figure}"
 datasets = {
     name: xr.load_dataset(path, engine="netcdf4")
     for name, path in snakemake.input.items()  # noqa: F821
-    if name != "code"
+    if name not in ("code", "shared")
 }
 io.save_figure(module.make_figure(**datasets), snakemake.output[0])  # noqa: F821
