@@ -1,14 +1,14 @@
 # gearcrack workflow configuration.
 # `studies` lists what `snakemake -j2` builds; each name is a key of `study_settings`.
 # Build one study only:  snakemake -j2 --config 'studies=[thesis]'
-studies: [thesis]
+studies: [thesis, thesis_ode15s]
 
 study_settings:
   thesis:
     # Tables 3.1 and 4.1 of the thesis.
     gearbox: config/gearboxes/thesis.yaml
 
-    crack:
+    crack: &thesis_crack
       angle_deg: 45  # nu, crack against the tooth centre line (section 3.2)
       q1_step_m: 1.0e-4  # 0.1 mm steps of q1 up to q1_max (eq 3.26)
       q2_step_m: 1.0e-4  # then 0.1 mm steps of q2 ...
@@ -21,7 +21,7 @@ study_settings:
       sample_cracks_m: [[1.4e-3, 0], [3.1e-3, 0], [3.9e-3, 1.1e-3], [3.9e-3, 2.4e-3]]
       cracked_tooth: 9  # pinion tooth carrying the crack; tooth i enters mesh at 2 pi i / N1
 
-    stiffness:
+    stiffness: &thesis_stiffness
       samples_per_mesh: 200  # pinion-angle samples per mesh period (3800 per revolution)
       quadrature_nodes: 48  # Gauss-Legendre nodes per sub-interval (converged to 1e-5)
       # Case 4 of the printed model lets the cracked section reach zero thickness; 0 keeps
@@ -29,13 +29,13 @@ study_settings:
       # at this fraction of the healthy one.
       min_section_fraction: 0.0
 
-    fourier:
+    fourier: &thesis_fourier
       mesh_harmonics: 40  # R of eq 4.8 (section 4.2)
       shaft_harmonics: 80  # L of eq 4.9 (section 4.3)
       max_sweeps: 20  # alternating least squares sweeps for eq 4.9 at most ...
       tolerance: 1.0e-3  # ... stopping when a sweep lowers the error by less (relative)
 
-    dynamics:
+    dynamics: &thesis_dynamics
       # fourier: k_t(t) from eq 4.8 (healthy) / eq 4.9 (cracked), as the thesis;
       # interpolate: the computed k_t itself, periodically interpolated (no fit error).
       stiffness_model: fourier
@@ -50,16 +50,37 @@ study_settings:
       torque: as_printed
       # periodic: the steady state directly (no transient); settle: integrate from the static
       # equilibrium through settling_time_s; bdf: scipy's BDF with the analytic Jacobian and
-      # rtol/atol (slow; for comparisons).
+      # rtol/atol (slow; for comparisons); bdf_absolute: all 12 states in absolute
+      # coordinates, as a direct implementation of eqs 4.1-4.6 would (see thesis_ode15s).
       method: periodic
       steps_per_sample: 64  # exponential-midpoint steps per output sample (converged 5e-4)
+      levels_per_job: 12  # crack levels per simulation job: 6 jobs for the 72 levels
       settling_time_s: 0.2  # used by settle and bdf
       rtol: 1.0e-8  # used by bdf
       atol: 1.0e-14  # used by bdf [m, rad, m/s, rad/s alike]
 
-    record:
+    record: &thesis_record
       sample_rate_hz: 10000  # 0.1 ms sampling (section 4.2)
       duration_s: 0.1  # 1000 samples, 3 revolutions at 30 Hz
+
+
+  # The thesis study solved the way the thesis most likely solved it (NOTES item 15): all 12
+  # states in absolute coordinates (angles growing with the rotation) with a BDF solver at
+  # MATLAB ode15s's default tolerances, recording from t = 0 without settling.  Its solver
+  # error is larger than the vibration; the validation table sets its numbers beside the
+  # converged ones to show which thesis numbers are solver artefacts.
+  thesis_ode15s:
+    gearbox: config/gearboxes/thesis.yaml
+    crack: *thesis_crack
+    stiffness: *thesis_stiffness
+    fourier: *thesis_fourier
+    dynamics:
+      <<: *thesis_dynamics
+      method: bdf_absolute
+      rtol: 1.0e-3  # ode15s default RelTol
+      atol: 1.0e-6  # ode15s default AbsTol
+      settling_time_s: 0
+    record: *thesis_record
 
   # A second, metric gearbox on a coarse crack grid (run end to end by the test suite):
   #   snakemake -j2 --config 'studies=[example_metric]'

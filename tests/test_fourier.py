@@ -96,3 +96,17 @@ def test_trig_series_matches_the_series_and_integrates_exactly(stiffness_rows):
 def test_trig_series_rejects_non_integer_ratio():
     with pytest.raises(ValueError, match="whole multiple"):
         TrigSeries.from_series(MeshSeries(np.array([1.0, 0.5, 0.2]), 100.0), 30.0)
+
+
+@pytest.mark.parametrize("steps", [21333, 4000, 1000])
+def test_grid_integral_equals_pointwise_integral(stiffness_rows, steps):
+    t, k = stiffness_rows
+    product, _ = fit_product_series(t, k[1], FM, F1, 40, 80)
+    trig = TrigSeries.from_series(product, F1)
+    grid = np.arange(steps + 1) / steps / F1
+    np.testing.assert_allclose(
+        trig.grid_integral(steps),
+        trig.integral(grid),
+        rtol=1e-11,
+        atol=1e-9 * float(trig.integral(grid[-1])),
+    )

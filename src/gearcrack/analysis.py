@@ -753,7 +753,7 @@ def indicator_dataset(
         ],
         compat="no_conflicts",
         join="exact",
-        combine_attrs="drop",
+        combine_attrs="no_conflicts",
     )
     fs, fm, f1 = _frequencies(signals)
     det = cfg["detection"]

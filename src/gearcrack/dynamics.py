@@ -251,6 +251,10 @@ class PeriodicStiffness:
         _, j, frac = self._locate(t)
         return self._closed[j] * (1 - frac) + self._closed[j + 1] * frac
 
+    def grid_integral(self, steps: int) -> FloatArray:
+        """:meth:`integral` at t_j = j period / steps, j = 0..steps."""
+        return self.integral(np.arange(steps + 1) * self.period / steps)
+
     def integral(self, t: FloatArray) -> FloatArray:
         """Exact integral of the interpolant from 0 to ``t`` [N s/m]."""
         revolutions, j, frac = self._locate(t)
@@ -367,7 +371,8 @@ def simulate(
     Parameters
     ----------
     stiffness
-        k_t(t) with ``period``, ``__call__`` and ``integral`` (:class:`PeriodicStiffness`).
+        k_t(t) with ``period``, ``__call__``, ``integral`` and ``grid_integral``
+        (:class:`PeriodicStiffness`, :class:`gearcrack.fourier.TrigSeries`).
     """
     period = stiffness.period
     k_max = 1.05 * float(np.max(stiffness(np.linspace(0.0, period, 8193))))
@@ -386,7 +391,7 @@ def simulate(
     steps = max(1, round(period * sample_rate * steps_per_sample))
     step = period / steps
     edges = np.arange(steps + 1) * step
-    props = PropagatorTable(system, step, k_max)(np.diff(stiffness.integral(edges)) / step)
+    props = PropagatorTable(system, step, k_max)(np.diff(stiffness.grid_integral(steps)) / step)
     x0 = periodic_state(props)
     grid_states = np.vstack([x0, propagate(props[:-1], x0)])  # at edges[:-1]
     phase = np.mod(times, period)
@@ -456,3 +461,75 @@ def simulate_ivp(
     if not solution.success:
         raise RuntimeError(f"solve_ivp failed: {solution.message}")
     return Record(times, solution.y.T)
+
+
+def simulate_absolute_ivp(
+    model: GearboxModel,
+    stiffness: StiffnessFunction,
+    *,
+    sample_rate: float,
+    samples: int,
+    shaft_frequency: float,
+    rtol: float,
+    atol: float,
+    settling_time: float = 0.0,
+    method: str = "BDF",
+) -> tuple[Record, LinearSystem]:
+    """Emulate the thesis's solve: all 12 states in absolute coordinates with ``solve_ivp``.
+
+    The angles grow with the rotation (theta_1 = 2 pi f_1 t + ...), as in a direct MATLAB
+    implementation of eqs 4.1-4.6, and the printed torques decelerate the drive.  With
+    ode15s-like tolerances (rtol 1e-3, atol 1e-6) the solver's error is far larger than the
+    vibration (NOTES item 15); this exists so the validation can show which thesis numbers
+    that explains.  Starts from the static equilibrium turning at the nominal speed.
+
+    Returns the record in the elastic coordinates of :func:`linear_system` (so that
+    :meth:`LinearSystem.displacements` gives y1, y2 and the elastic angles) and that system.
+    """
+    from scipy.integrate import solve_ivp  # noqa: PLC0415 (not needed on the default path)
+
+    mass = model.mass_matrix
+    inv_m = np.linalg.inv(mass)
+    mesh = np.outer(model.mesh_force_direction, model.deflection_vector)
+    stiff0, damp0 = inv_m @ model.support_stiffness, inv_m @ model.support_damping
+    stiff1 = inv_m @ mesh
+    force = inv_m @ model.external_load
+
+    def matrix(t):
+        k = float(stiffness(np.array([t]))[0])
+        a = np.zeros((12, 12))
+        a[:6, 6:] = np.eye(6)
+        a[6:, :6] = -(stiff0 + k * stiff1)
+        a[6:, 6:] = -(damp0 + model.mesh_damping_factor * k * stiff1)
+        return a
+
+    def rhs(t, x):
+        out = matrix(t) @ x
+        out[6:] += force
+        return out
+
+    reduced = linear_system(model)
+    grid = np.linspace(0.0, 1 / shaft_frequency, 4096, endpoint=False)
+    z0 = reduced.static_state(float(np.mean(stiffness(grid))))
+    rigid = model.rigid_mode
+    x0 = np.concatenate([reduced.displacements(z0), 2 * np.pi * shaft_frequency * rigid])
+    times = np.arange(samples) / sample_rate
+    solution = solve_ivp(
+        rhs,
+        (-settling_time, times[-1]),
+        x0,
+        method=method,
+        t_eval=times,
+        rtol=rtol,
+        atol=atol,
+        jac=lambda t, _x: matrix(t),
+    )
+    if not solution.success:
+        raise RuntimeError(f"solve_ivp failed: {solution.message}")
+    q, v = solution.y[:6].T, solution.y[6:].T
+    # Back to elastic coordinates: remove the rigid-body part (mass-orthogonal projection).
+    weight = rigid @ mass / (rigid @ mass @ rigid)
+    q_elastic = q - np.outer(q @ weight, rigid)
+    v_elastic = v - np.outer(v @ weight, rigid)
+    z = np.hstack([q_elastic @ reduced.basis, v_elastic @ reduced.basis])
+    return Record(times, z), reduced

@@ -181,24 +181,36 @@ class TrigSeries:
         periodic = self.coefficients.copy()
         periodic[0] = 0
         periodic[1:] /= 1j * self._omega[1:]
-        return (
-            self.coefficients[0].real * t
-            + self._evaluate(t, periodic)
-            - self._evaluate(np.zeros(1), periodic)
-        )
+        start = self._evaluate(np.zeros(1), periodic)[0]
+        return self.coefficients[0].real * t + self._evaluate(t, periodic) - start
+
+    def grid_integral(self, steps: int) -> FloatArray:
+        """:meth:`integral` at t_j = j period / steps, j = 0..steps, by one FFT (exact)."""
+        size = max(steps, 2 * self.coefficients.size + 1)
+        if size % steps:
+            return self.integral(np.arange(steps + 1) * self.period / steps)
+        spectrum = np.zeros(size, dtype=complex)
+        periodic = self.coefficients[1:] / (1j * self._omega[1:])
+        n = np.arange(1, self.coefficients.size)
+        spectrum[n] = periodic
+        spectrum[-n] += np.conj(periodic)
+        values = (np.fft.ifft(spectrum) * size).real  # sum over +-n of C_n e^{i n w t}
+        values = values[:: size // steps]
+        t = np.arange(steps + 1) * self.period / steps
+        out = self.coefficients[0].real * t
+        out[:-1] += values - values[0]  # after a whole period the periodic part is back at 0
+        return out
 
     def _evaluate(self, t: FloatArray, coefficients) -> FloatArray:
         t = np.asarray(t, dtype=float)
-        out = np.empty(t.shape)
         flat = t.ravel()
-        result = out.reshape(-1)
+        result = np.empty(flat.size)
         for start in range(0, flat.size, 1024):  # bounded memory: 1024 x H at a time
-            chunk = flat[start : start + 1024]
-            phases = np.exp(1j * np.outer(chunk, self._omega))
+            phases = np.exp(1j * np.outer(flat[start : start + 1024], self._omega))
             result[start : start + 1024] = (
                 coefficients[0].real + 2 * (phases[:, 1:] @ coefficients[1:]).real
             )
-        return out
+        return result.reshape(t.shape)
 
 
 def _two_sided(one_sided: NDArray[np.complex128]) -> NDArray[np.complex128]:

@@ -18,6 +18,7 @@ from gearcrack.dynamics import (
     PeriodicStiffness,
     linear_system,
     simulate,
+    simulate_absolute_ivp,
     simulate_ivp,
 )
 
@@ -136,7 +137,18 @@ def simulate_level(
     system = linear_system(model)
     sample_rate = record["sample_rate_hz"]
     samples = round(record["duration_s"] * sample_rate)
-    if dynamics["method"] == "bdf":
+    if dynamics["method"] == "bdf_absolute":
+        result, system = simulate_absolute_ivp(
+            model,
+            k_of_t,
+            sample_rate=sample_rate,
+            samples=samples,
+            shaft_frequency=shaft_frequency,
+            rtol=dynamics["rtol"],
+            atol=dynamics["atol"],
+            settling_time=dynamics["settling_time_s"],
+        )
+    elif dynamics["method"] == "bdf":
         result = simulate_ivp(
             system,
             k_of_t,

@@ -18,7 +18,7 @@ for warning in CONFIG_WARNINGS:
 
 wildcard_constraints:
     study="|".join(STUDIES),
-    crack=r"c\d{6}",
+    chunk=r"c\d{6}-c\d{6}",
 
 
 def all_targets():
@@ -59,12 +59,24 @@ def record_settings(wildcards):
     return STUDIES[wildcards.study].settings["record"]
 
 
-def level_signals(wildcards):
-    """Per-level signal files of a study, healthy first (the gather order)."""
-    return [
-        f"results/{wildcards.study}/signals/{crack}.nc"
-        for crack in STUDIES[wildcards.study].crack_ids
-    ]
+def chunks(study):
+    """The study's crack ids in jobs of dynamics.levels_per_job, keyed by chunk name."""
+    ids = STUDIES[study].crack_ids
+    size = STUDIES[study].settings["dynamics"]["levels_per_job"]
+    return {
+        f"{ids[i]}-{ids[min(i + size, len(ids)) - 1]}": ids[i : i + size]
+        for i in range(0, len(ids), size)
+    }
+
+
+def chunk_signals(wildcards):
+    """Per-chunk signal files of a study, healthy first (the gather order)."""
+    return [f"results/{wildcards.study}/signals/{chunk}.nc" for chunk in chunks(wildcards.study)]
+
+
+def chunk_cracks(wildcards):
+    """The crack ids a simulation job computes."""
+    return chunks(wildcards.study)[wildcards.chunk]
 
 
 # Figures: the NetCDF stages each figure reads (rule figure in figures.smk).

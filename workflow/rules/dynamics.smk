@@ -1,15 +1,16 @@
-# Stages 2-3: Fourier fit of k_t (eqs 4.8-4.9) and the 6-DOF simulation, one job per level.
+# Stages 2-3: Fourier fit of k_t (eqs 4.8-4.9) and the 6-DOF simulation, one job per chunk of
+# dynamics.levels_per_job crack levels (a chunk is named by its first and last crack id).
 
 
 rule simulate:
     input:
         stiffness="results/{study}/stiffness.nc",
     output:
-        "results/{study}/signals/{crack}.nc",
+        "results/{study}/signals/{chunk}.nc",
     log:
-        "results/{study}/logs/simulate/{crack}.log",
+        "results/{study}/logs/simulate/{chunk}.log",
     benchmark:
-        "results/{study}/benchmarks/simulate/{crack}.tsv"
+        "results/{study}/benchmarks/simulate/{chunk}.tsv"
     conda:
         "../envs/gearcrack.yaml"
     params:
@@ -19,9 +20,9 @@ rule simulate:
         dynamics=dynamics_settings,
         fourier=fourier_settings,
         record=record_settings,
-        crack="{crack}",
+        cracks=chunk_cracks,
     message:
-        "Simulate crack level {wildcards.crack} of study {wildcards.study}"
+        "Simulate crack levels {wildcards.chunk} of study {wildcards.study}"
     script:
         "../scripts/simulate.py"
 
@@ -29,7 +30,7 @@ rule simulate:
 rule gather_signals:
     input:
         stiffness="results/{study}/stiffness.nc",
-        levels=level_signals,
+        chunks=chunk_signals,
     output:
         signals="results/{study}/signals.nc",
         fourier="results/{study}/fourier.nc",

@@ -73,8 +73,13 @@ $defs:
           stiffness_model: {enum: [fourier, interpolate]}
           mesh_force_sign: {enum: [printed, newton]}
           torque: {enum: [as_printed, balanced]}
-          method: {enum: [periodic, settle, bdf]}
+          method: {enum: [periodic, settle, bdf, bdf_absolute]}
           steps_per_sample: {type: integer, minimum: 1, default: 64}
+          levels_per_job:
+            description: crack levels simulated by one job (fewer jobs, less start-up cost)
+            type: integer
+            minimum: 1
+            default: 12
           settling_time_s: {type: number, minimum: 0, default: 0.2}
           rtol: {type: number, exclusiveMinimum: 0, default: 1.0e-8}
           atol: {type: number, exclusiveMinimum: 0, default: 1.0e-14}

@@ -1,4 +1,4 @@
-"""Gather the per-level simulations into signals.nc and fourier.nc (dims crack_level, ...).
+"""Gather the per-chunk simulations into signals.nc and fourier.nc (dims crack_level, ...).
 
 Run by Snakemake (rule ``gather_signals``).
 """
@@ -20,8 +20,8 @@ FIT_VARIABLES = [
     "fit_sweeps_eq49",
 ]
 stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
-levels = [xr.load_dataset(path, engine="netcdf4") for path in snakemake.input.levels]
-combined = xr.concat(levels, dim="crack_level", combine_attrs="drop_conflicts")
+chunks = [xr.load_dataset(path, engine="netcdf4") for path in snakemake.input.chunks]
+combined = xr.concat(chunks, dim="crack_level", combine_attrs="drop_conflicts")
 combined["crack_level"].attrs = stiffness["crack_level"].attrs
 combined = combined.assign_coords(q1=stiffness["q1"], q2=stiffness["q2"])
 provenance = io.provenance(snakemake.params.settings, snakemake.params.study)
