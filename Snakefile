@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/stiffness.smk"
 include: "workflow/rules/dynamics.smk"
+include: "workflow/rules/indicators.smk"
 include: "workflow/rules/figures.smk"
 
 

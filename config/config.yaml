@@ -64,6 +64,23 @@ study_settings:
       duration_s: 0.1  # 1000 samples, 3 revolutions at 30 Hz
 
 
+    analysis: &thesis_analysis
+      signal_variable: y1  # pinion vertical displacement, the signal of chapter 5
+      n_mesh_harmonics: 8  # Method 1 removes fm ... 8 fm (section 5.2.1) ...
+      n_shaft_harmonics: 10  # ... and f1 ... 10 f1
+      # two_sided: exact real residual; thesis: only positive-frequency bins zeroed and the
+      # imaginary part dropped (half of each removed component survives), as the thesis did.
+      method1_variant: two_sided
+      remove_mean: false  # keep the DC bin, as the thesis
+      # Baseline of the frequency-domain FGP (section 5.3): healthy + 0.1 % ... 0.9 %
+      baseline_levels_percent: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+      threshold_sigma: 3  # one-sided r_bar + 3 sigma0 of FGP, FGP1 and frequency FGP
+      std_ddof: 1  # sigma0 as MATLAB's std
+      detection:  # earliest-detection table (our Table 5.1)
+        change_percent: 10  # |change from reference| of kurtosis, RMS, S_r, S_alpha, ...
+        fgp_percent: 1  # rise of FGP / FGP1 above the reference value, percentage points
+        frequency_fgp_percent: 1  # rise of the frequency-domain FGP above healthy
+
   # The thesis study solved the way the thesis most likely solved it (NOTES item 15): all 12
   # states in absolute coordinates (angles growing with the rotation) with a BDF solver at
   # MATLAB ode15s's default tolerances, recording from t = 0 without settling.  Its solver
@@ -81,6 +98,7 @@ study_settings:
       atol: 1.0e-6  # ode15s default AbsTol
       settling_time_s: 0
     record: *thesis_record
+    analysis: *thesis_analysis
 
   # A second, metric gearbox on a coarse crack grid (run end to end by the test suite):
   #   snakemake -j2 --config 'studies=[example_metric]'

@@ -26,6 +26,10 @@ def all_targets():
     targets = []
     for study in STUDIES:
         targets += [f"results/{study}/{stage}.nc" for stage in ("stiffness", "signals")]
+        targets += [
+            f"results/{study}/{name}"
+            for name in ("residuals.nc", "indicators.nc", "detection.csv", "detection.md")
+        ]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
     return targets
 
@@ -57,6 +61,11 @@ def fourier_settings(wildcards):
 
 def record_settings(wildcards):
     return STUDIES[wildcards.study].settings["record"]
+
+
+def analysis_settings(wildcards):
+    """The study's chapter-5 analysis settings (gearcrack.analysis)."""
+    return STUDIES[wildcards.study].settings["analysis"]
 
 
 def chunks(study):
@@ -92,6 +101,18 @@ FIGURE_DATA = {
     "fig_4_8": ["signals", "stiffness"],
     "fig_4_9": ["signals"],
     "fig_4_10": ["signals"],
+    "fig_5_1": ["indicators"],
+    "fig_5_2": ["signals", "residuals", "indicators"],
+    "fig_5_3": ["indicators"],
+    "fig_5_4": ["indicators", "residuals"],
+    "fig_5_5": ["signals", "residuals"],
+    "fig_5_6": ["indicators"],
+    "fig_5_7": ["indicators"],
+    "fig_5_8": ["indicators"],
+    "fig_5_9": ["indicators"],
+    "fig_5_10": ["indicators"],
+    "fig_5_11": ["indicators"],
+    "fig_5_12": ["indicators"],
 }
 FIGURES = list(FIGURE_DATA)
 

@@ -90,3 +90,30 @@ $defs:
         properties:
           sample_rate_hz: {$ref: "#/$defs/positive"}
           duration_s: {$ref: "#/$defs/positive"}
+      analysis:
+        description: chapter-5 residuals, indicators and detection (gearcrack.analysis)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          signal_variable: {type: string, default: y1}
+          n_mesh_harmonics: {type: integer, minimum: 0, default: 8}
+          n_shaft_harmonics: {type: integer, minimum: 0, default: 10}
+          method1_variant: {enum: [two_sided, thesis], default: two_sided}
+          remove_mean: {type: boolean, default: false}
+          baseline_levels_percent:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, minimum: 0, exclusiveMaximum: 100}
+            default: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+          threshold_sigma: {type: number, exclusiveMinimum: 0, default: 3}
+          std_ddof: {type: integer, minimum: 0, default: 1}
+          detection:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              change_percent: {type: number, exclusiveMinimum: 0, default: 10}
+              fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
+              frequency_fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
