@@ -9,6 +9,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/stiffness.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/indicators.smk"
+include: "workflow/rules/validation.smk"
 include: "workflow/rules/figures.smk"
 
 

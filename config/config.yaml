@@ -81,6 +81,12 @@ study_settings:
         fgp_percent: 1  # rise of FGP / FGP1 above the reference value, percentage points
         frequency_fgp_percent: 1  # rise of the frequency-domain FGP above healthy
 
+    # Set our numbers beside the thesis's in validation.csv/.md, with the solver-emulating
+    # study next to them (when it is built too).
+    validation:
+      against_thesis: true
+      companion: thesis_ode15s
+
   # The thesis study solved the way the thesis most likely solved it (NOTES item 15): all 12
   # states in absolute coordinates (angles growing with the rotation) with a BDF solver at
   # MATLAB ode15s's default tolerances, recording from t = 0 without settling.  Its solver

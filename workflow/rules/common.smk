@@ -31,12 +31,38 @@ def all_targets():
             for name in ("residuals.nc", "indicators.nc", "detection.csv", "detection.md")
         ]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
+        if STUDIES[study].settings["validation"]["against_thesis"]:
+            targets += [f"results/{study}/validation.{ext}" for ext in ("csv", "md")]
     return targets
 
 
-def settings(wildcards):
-    """The study's whole resolved settings (recorded as a hash in every result)."""
-    return STUDIES[wildcards.study].settings
+# The settings sections each stage's outputs depend on (themselves and upstream): their hash
+# is recorded in the outputs, and as params they make Snakemake rerun exactly the stages
+# downstream of a config edit.
+UPSTREAM = {
+    "stiffness": ("gearbox", "crack", "stiffness"),
+    "simulate": ("gearbox", "crack", "stiffness", "fourier", "dynamics", "record"),
+    "indicators": (
+        "gearbox",
+        "crack",
+        "stiffness",
+        "fourier",
+        "dynamics",
+        "record",
+        "analysis",
+    ),
+}
+
+
+def stage_settings(stage):
+    """A params function: the study's settings sections that ``stage`` depends on."""
+
+    def sections(wildcards):
+        study = STUDIES[wildcards.study]
+        chosen = {key: study.settings[key] for key in UPSTREAM[stage]}
+        return chosen | {"gearbox_file": study.gearbox}
+
+    return sections
 
 
 def gearbox(wildcards):
@@ -66,6 +92,32 @@ def record_settings(wildcards):
 def analysis_settings(wildcards):
     """The study's chapter-5 analysis settings (gearcrack.analysis)."""
     return STUDIES[wildcards.study].settings["analysis"]
+
+
+def validation_inputs(wildcards):
+    """The study's results and, when it is built too, the companion study's."""
+    inputs = {
+        stage: f"results/{wildcards.study}/{stage}.nc"
+        for stage in ("stiffness", "signals", "residuals", "indicators")
+    }
+    companion = STUDIES[wildcards.study].settings["validation"].get("companion")
+    if companion in STUDIES:
+        inputs |= {
+            f"companion_{stage}": f"results/{companion}/{stage}.nc"
+            for stage in ("stiffness", "signals", "residuals", "indicators")
+        }
+    return inputs
+
+
+def companion_study(wildcards):
+    """Name of the companion study in the validation table, or an empty string."""
+    companion = STUDIES[wildcards.study].settings["validation"].get("companion", "")
+    return companion if companion in STUDIES else ""
+
+
+def companion_analysis(wildcards):
+    companion = companion_study(wildcards)
+    return STUDIES[companion].settings["analysis"] if companion else {}
 
 
 def chunks(study):

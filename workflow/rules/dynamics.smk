@@ -15,7 +15,7 @@ rule simulate:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=settings,
+        settings=stage_settings("simulate"),
         gearbox=gearbox,
         dynamics=dynamics_settings,
         fourier=fourier_settings,
@@ -40,7 +40,7 @@ rule gather_signals:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=settings,
+        settings=stage_settings("simulate"),
     message:
         "Gather the signals and Fourier fits of study {wildcards.study}"
     script:

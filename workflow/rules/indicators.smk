@@ -18,7 +18,7 @@ rule indicators:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=settings,
+        settings=stage_settings("indicators"),
         analysis=analysis_settings,
     message:
         "Residual signals, indicators and detection levels of study {wildcards.study}"

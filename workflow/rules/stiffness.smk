@@ -12,7 +12,7 @@ rule stiffness:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=settings,
+        settings=stage_settings("stiffness"),
         gearbox=gearbox,
         crack=crack_settings,
         stiffness=stiffness_settings,

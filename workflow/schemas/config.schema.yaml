@@ -117,3 +117,13 @@ $defs:
               change_percent: {type: number, exclusiveMinimum: 0, default: 10}
               fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
               frequency_fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
+      validation:
+        description: compare this study's numbers with the thesis's (validation.csv/.md)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          against_thesis: {type: boolean, default: false}
+          companion:
+            description: a study set beside this one in the table (e.g. thesis_ode15s)
+            type: string

@@ -1,0 +1,22 @@
+# Stage 5: our numbers beside the thesis's (validation.csv / validation.md).
+
+
+rule validation:
+    input:
+        unpack(validation_inputs),
+    output:
+        csv="results/{study}/validation.csv",
+        md="results/{study}/validation.md",
+    log:
+        "results/{study}/logs/validation.log",
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+        analysis=analysis_settings,
+        companion=companion_study,
+        companion_analysis=companion_analysis,
+    message:
+        "Validate study {wildcards.study} against the thesis"
+    script:
+        "../scripts/validation.py"

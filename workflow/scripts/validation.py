@@ -1,0 +1,29 @@
+"""Write validation.csv and validation.md: our numbers beside the thesis's.
+
+Run by Snakemake (rule ``validation``); reads the study's (and the companion study's) results.
+"""
+
+import sys
+
+import xarray as xr
+
+from gearcrack import validation
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
+
+STAGES = ("stiffness", "signals", "residuals", "indicators")
+
+
+def results(prefix, settings):
+    datasets = {
+        stage: xr.load_dataset(snakemake.input[prefix + stage], engine="netcdf4")
+        for stage in STAGES
+    }
+    return validation.study_results(**datasets, settings=settings)
+
+
+params = snakemake.params
+companion = results("companion_", params.companion_analysis) if params.companion else None
+rows = validation.validation_rows(results("", params.analysis), companion, params.companion)
+validation.write_csv(rows, snakemake.output.csv)
+validation.write_markdown(rows, snakemake.output.md, params.study)
