@@ -495,8 +495,15 @@ def detection_probability(
             )
         t = np.asarray(threshold, dtype=np.float64)
         thr = _bounds(t, t, direction)
-    lo = np.expand_dims(np.asarray(thr.lower, dtype=np.float64), axis)
-    hi = np.expand_dims(np.asarray(thr.upper, dtype=np.float64), axis)
+    lo = np.asarray(thr.lower, dtype=np.float64)
+    hi = np.asarray(thr.upper, dtype=np.float64)
+    if lo.shape != hi.shape or lo.ndim not in (0, v.ndim - 1):
+        raise ValueError(
+            f"threshold must be a scalar or have {v.ndim - 1} axes (values {v.shape} without "
+            f"axis {axis}), got shape {hi.shape}"
+        )
+    lo = np.expand_dims(lo, axis) if lo.ndim else lo.reshape((1,) * v.ndim)
+    hi = np.expand_dims(hi, axis) if hi.ndim else hi.reshape((1,) * v.ndim)
     try:
         beyond = (v > hi) | (v < lo)
     except ValueError:
@@ -612,7 +619,7 @@ def roc_auc(
 
 
 # --- indicators on noisy campaigns -----------------------------------------------------------
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class NoisyIndicators:
     """Indicator values of :func:`noisy_indicators` with their labels."""
 
@@ -646,7 +653,7 @@ class NoisyIndicators:
 
     def to_xarray(self) -> Any:
         """The values as an :class:`xarray.DataArray` with labelled coordinates."""
-        import xarray as xr  # only for the convenience conversion
+        import xarray as xr  # noqa: PLC0415 -- only this convenience needs xarray
 
         return xr.DataArray(
             self.values,
@@ -789,7 +796,7 @@ def noisy_indicators(
     threshold_sigma, std_ddof
         ``k`` of the FGP thresholds (time and frequency domain) and ddof of their spreads.
     samples_per_revolution
-        TSA grid size; default ``ceil(n_time f1 / fs)`` (no loss of angular resolution).
+        TSA grid size; default ``ceil(fs / f1)`` (no loss of angular resolution).
     tsa_method
         Interpolation of the TSA (:func:`gearcrack.tsa.time_synchronous_average`).
     method1_variant, remove_mean
@@ -866,7 +873,7 @@ def noisy_indicators(
         raise ValueError("the healthy signal is constant: its AC RMS, the SNR reference, is 0")
     angle = tsa_mod.nominal_shaft_angle(n, rate, f1)
     m_rev = (
-        math.ceil(n * f1 / rate - 1e-9)
+        math.ceil(rate / f1 - 1e-9)
         if samples_per_revolution is None
         else _count(samples_per_revolution, "samples_per_revolution", 2)
     )
@@ -951,7 +958,10 @@ def noisy_indicators(
                     row[:, col["na4"]] = ind.na4(rec, run_axis=-2)
             if base is not None:
                 recs = np.stack(
-                    [add_noise(x[i], snr, rc, g, **noise_kw) for i, g in zip(base, gen_base)],
+                    [
+                        add_noise(x[i], snr, rc, g, **noise_kw)
+                        for i, g in zip(base, gen_base, strict=True)
+                    ],
                     axis=1,
                 )
                 mean, std = ind.baseline_statistics(ind.fft_magnitude(recs), axis=1, ddof=ddof)

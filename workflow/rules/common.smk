@@ -1,4 +1,5 @@
 # Configuration: validation before any job runs, per-study settings for params, targets.
+import json
 import sys
 
 from snakemake.utils import validate
@@ -33,6 +34,7 @@ def all_targets():
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
         if STUDIES[study].settings["validation"]["against_thesis"]:
             targets += [f"results/{study}/validation.{ext}" for ext in ("csv", "md")]
+        targets += [f"results/{study}/report.{ext}" for ext in ("ipynb", "html")]
     return targets
 
 
@@ -60,38 +62,43 @@ def stage_settings(stage):
     def sections(wildcards):
         study = STUDIES[wildcards.study]
         chosen = {key: study.settings[key] for key in UPSTREAM[stage]}
-        return chosen | {"gearbox_file": study.gearbox}
+        return canonical(chosen | {"gearbox_file": study.gearbox})
 
     return sections
 
 
+def canonical(settings):
+    """Settings with sorted keys: Snakemake compares params as text, so order must not matter."""
+    return json.loads(json.dumps(settings, sort_keys=True))
+
+
 def gearbox(wildcards):
-    return STUDIES[wildcards.study].gearbox
+    return canonical(STUDIES[wildcards.study].gearbox)
 
 
 def crack_settings(wildcards):
-    return STUDIES[wildcards.study].settings["crack"]
+    return canonical(STUDIES[wildcards.study].settings["crack"])
 
 
 def stiffness_settings(wildcards):
-    return STUDIES[wildcards.study].settings["stiffness"]
+    return canonical(STUDIES[wildcards.study].settings["stiffness"])
 
 
 def dynamics_settings(wildcards):
-    return STUDIES[wildcards.study].settings["dynamics"]
+    return canonical(STUDIES[wildcards.study].settings["dynamics"])
 
 
 def fourier_settings(wildcards):
-    return STUDIES[wildcards.study].settings["fourier"]
+    return canonical(STUDIES[wildcards.study].settings["fourier"])
 
 
 def record_settings(wildcards):
-    return STUDIES[wildcards.study].settings["record"]
+    return canonical(STUDIES[wildcards.study].settings["record"])
 
 
 def analysis_settings(wildcards):
     """The study's chapter-5 analysis settings (gearcrack.analysis)."""
-    return STUDIES[wildcards.study].settings["analysis"]
+    return canonical(STUDIES[wildcards.study].settings["analysis"])
 
 
 def validation_inputs(wildcards):
@@ -117,7 +124,7 @@ def companion_study(wildcards):
 
 def companion_analysis(wildcards):
     companion = companion_study(wildcards)
-    return STUDIES[companion].settings["analysis"] if companion else {}
+    return canonical(STUDIES[companion].settings["analysis"]) if companion else {}
 
 
 def chunks(study):
@@ -176,3 +183,33 @@ wildcard_constraints:
 def figure_data(wildcards):
     """The NetCDF files a figure reads, by stage name."""
     return {stage: f"results/{wildcards.study}/{stage}.nc" for stage in FIGURE_DATA[wildcards.fig]}
+
+
+def all_figures(wildcards):
+    """Every figure of the study, in FIGURES order (the inputs of the study report)."""
+    return [f"results/{wildcards.study}/figures/{fig}.png" for fig in FIGURES]
+
+
+# Categories of the figures in `snakemake --report`: the thesis chapter of each.
+CHAPTERS = {
+    "3": "Chapter 3: mesh stiffness",
+    "4": "Chapter 4: dynamic simulation",
+    "5": "Chapter 5: fault detection",
+}
+
+
+def figure_category(wildcards):
+    """The report category of a figure: its thesis chapter (fig_3_12 -> chapter 3)."""
+    return CHAPTERS[wildcards.fig.split("_")[1]]
+
+
+def figure_labels(wildcards):
+    """The figure's labels in the report: its thesis number (fig_3_12 -> 3.12) and study."""
+    return {"figure": ".".join(wildcards.fig.split("_")[1:]), "study": wildcards.study}
+
+
+def report_validation(wildcards):
+    """validation.md of a study validated against the thesis (the report notes its absence)."""
+    if STUDIES[wildcards.study].settings["validation"]["against_thesis"]:
+        return f"results/{wildcards.study}/validation.md"
+    return []

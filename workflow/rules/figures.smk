@@ -8,7 +8,13 @@ rule figure:
         code="src/gearcrack/plotting/{fig}.py",
         shared="src/gearcrack/plotting/_common.py",
     output:
-        "results/{study}/figures/{fig}.png",
+        report(
+            "results/{study}/figures/{fig}.png",
+            caption="../report/figure.rst",
+            category=figure_category,
+            subcategory="{study}",
+            labels=figure_labels,
+        ),
     log:
         "results/{study}/logs/{fig}.log",
     conda:

@@ -1,0 +1,175 @@
+"""Regenerate the default study from scratch and compare it with tests/reference/.
+
+Also the workflow's incremental behaviour (a second run does nothing; touching one figure's
+code reruns that figure alone; a dynamics edit reruns the dynamics and what follows, not the
+stiffness), determinism, and that the comparison does fail on a perturbed parameter.  The
+study is regenerated in a temporary copy of the working tree, so it runs from scratch
+wherever the tests run.  When a change is meant to alter results, `make references`.
+"""
+
+import copy
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+from gearcrack import config
+
+from .conftest import ROOT
+from .regression import REFERENCE, STUDY, compare_data, compare_figures, extract
+
+pytestmark = [pytest.mark.slow, pytest.mark.workflow]
+OUTPUT = ROOT / "tests" / "_output"
+
+
+def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    return subprocess.run(
+        [str(Path(sys.executable).parent / "snakemake"), *args],
+        cwd=workdir,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+
+
+def _planned_jobs(result: subprocess.CompletedProcess) -> dict[str, int]:
+    """Job counts per rule from a dry run's job-stats table."""
+    counts = {}
+    for line in result.stdout.splitlines():
+        match = re.fullmatch(r"(\w+)\s+(\d+)", line.strip())
+        if match and match.group(1) not in ("total", "job"):
+            counts[match.group(1)] = int(match.group(2))
+    return counts
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    """A copy of the working tree with the default study regenerated from scratch."""
+    listed = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    copy_root = tmp_path_factory.mktemp("study")
+    for name in listed:
+        source, target = ROOT / name, copy_root / name
+        if name.startswith("tests/reference/") or not (source.is_file() or source.is_symlink()):
+            continue
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if source.is_symlink():  # the top-level `profiles` link to workflow/profiles
+            target.symlink_to(os.readlink(source))
+        else:
+            shutil.copy2(source, target)
+    result = _snakemake(copy_root, "-j2")
+    assert result.returncode == 0, result.stderr[-4000:]
+    return copy_root
+
+
+def test_data_matches_reference(workdir):
+    reference = xr.load_dataset(REFERENCE / f"{STUDY}_extract.nc", engine="netcdf4")
+    problems = compare_data(extract(workdir / "results", STUDY), reference)
+    assert not problems, "\n".join(problems)
+
+
+def test_figures_match_reference(workdir):
+    problems = compare_figures(
+        workdir / "results" / STUDY / "figures", REFERENCE, OUTPUT / "figures"
+    )
+    assert not problems, "\n".join(problems)
+
+
+def test_every_figure_of_the_study_has_a_reference(workdir):
+    made = {p.name for p in (workdir / "results" / STUDY / "figures").glob("fig_*.png")}
+    assert made == {p.name for p in REFERENCE.glob("fig_*.png")}
+
+
+def test_validation_table_is_complete(workdir):
+    with open(workdir / "results" / STUDY / "validation.csv", newline="") as handle:
+        rows = list(csv.reader(handle))
+    assert rows[0][:7] == ["quantity", "thesis", "ours", "unit", "tolerance", "status", "note"]
+    assert len(rows) > 25
+    assert all(row[5] in ("pass", "fail") for row in rows[1:])
+
+
+def test_second_run_does_nothing(workdir):
+    result = _snakemake(workdir, "-n")
+    assert result.returncode == 0
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_editing_one_figure_reruns_that_figure_alone(workdir):
+    # An edit, not a touch: Snakemake 9 compares checksums of small inputs.
+    with open(workdir / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
+        code.write("# edited\n")
+    result = _snakemake(workdir, "-n")
+    assert _planned_jobs(result) == {"figure": 2, "all": 1}  # one per study
+    assert "fig_3_2" in result.stdout and "fig_3_12" not in result.stdout
+    assert _snakemake(workdir, "-j2").returncode == 0
+
+
+def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
+    cfg = config.load_yaml(workdir / "config/config.yaml")
+    cfg = copy.deepcopy(cfg)
+    cfg["study_settings"][STUDY]["dynamics"]["steps_per_sample"] = 80
+    edited = workdir / "edited.yaml"
+    edited.write_text(yaml.safe_dump(cfg))
+    jobs = _planned_jobs(_snakemake(workdir, "-n", "--configfile", str(edited)))
+    assert "stiffness" not in jobs
+    assert jobs["simulate"] == 6 and jobs["gather_signals"] == 1
+    assert jobs["indicators"] == 1 and jobs["validation"] == 1
+    # Figures of chapters 4-5 of this study, not the stiffness figures of chapter 3.
+    assert jobs["figure"] == 20
+
+
+def test_rerun_gives_identical_numbers(workdir):
+    before = xr.load_dataset(workdir / "results" / STUDY / "signals.nc", engine="netcdf4")
+    result = _snakemake(workdir, "-j2", "-R", "simulate", "--config", f"studies=[{STUDY}]")
+    assert result.returncode == 0, result.stderr[-2000:]
+    after = xr.load_dataset(workdir / "results" / STUDY / "signals.nc", engine="netcdf4")
+    xr.testing.assert_identical(before, after)
+
+
+def test_comparison_reports_a_perturbed_parameter(workdir):
+    """Regenerate with E raised by 2 %: the data and the figure comparison must both fail."""
+    gearbox = config.load_yaml(workdir / "config/gearboxes/thesis.yaml")
+    gearbox["material"]["youngs_modulus_pa"] *= 1.02
+    (workdir / "config/gearboxes/perturbed.yaml").write_text(yaml.safe_dump(gearbox))
+    cfg = copy.deepcopy(config.load_yaml(workdir / "config/config.yaml"))
+    cfg["studies"] = [STUDY]
+    cfg["study_settings"][STUDY]["gearbox"] = "config/gearboxes/perturbed.yaml"
+    perturbed = workdir / "perturbed.yaml"
+    perturbed.write_text(yaml.safe_dump(cfg))
+    target = f"results/{STUDY}/figures/fig_3_2.png"
+    result = _snakemake(workdir, target, "-j2", "--configfile", str(perturbed))
+    assert result.returncode == 0, result.stderr[-2000:]
+    reference = xr.load_dataset(REFERENCE / f"{STUDY}_extract.nc", engine="netcdf4")
+    stiffness = xr.load_dataset(workdir / "results" / STUDY / "stiffness.nc", engine="netcdf4")
+    actual = reference.copy()
+    actual["mesh_stiffness"] = (
+        stiffness["mesh_stiffness"]
+        .isel(crack_level=[0, -1])
+        .rename({"crack_level": "mesh_stiffness_level"})
+        .drop_vars([c for c in stiffness.coords if c not in ("theta",)], errors="ignore")
+    )
+    problems = compare_data(actual, reference)
+    assert len(problems) == 1 and problems[0].startswith("mesh_stiffness:")
+    assert "differ beyond rtol=1e-05" in problems[0]
+    only_fig_3_2 = workdir / "only_fig_3_2"
+    only_fig_3_2.mkdir()
+    shutil.copyfile(REFERENCE / "fig_3_2.png", only_fig_3_2 / "fig_3_2.png")
+    figure_problems = compare_figures(
+        workdir / "results" / STUDY / "figures", only_fig_3_2, OUTPUT / "perturbed"
+    )
+    assert len(figure_problems) == 1 and figure_problems[0].startswith("fig_3_2.png: RMS")
+    assert (OUTPUT / "perturbed" / "fig_3_2-failed-diff.png").exists()

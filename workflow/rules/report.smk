@@ -1,0 +1,35 @@
+# Stage 6: the study report.  notebooks/study_report.ipynb executed with papermill for one study
+# (results/{study}/report.ipynb) and rendered to self-contained HTML (results/{study}/report.html).
+# The script passes the notebook's parameters study and results_dir (the output's grandparent).
+
+
+rule report:
+    input:
+        notebook="notebooks/study_report.ipynb",
+        figures=all_figures,
+        stiffness="results/{study}/stiffness.nc",
+        signals="results/{study}/signals.nc",
+        fourier="results/{study}/fourier.nc",
+        residuals="results/{study}/residuals.nc",
+        indicators="results/{study}/indicators.nc",
+        detection_csv="results/{study}/detection.csv",
+        detection_md="results/{study}/detection.md",
+        validation=report_validation,
+    output:
+        notebook="results/{study}/report.ipynb",
+        html=report(
+            "results/{study}/report.html",
+            caption="../report/study_report.rst",
+            category="Study report",
+            subcategory="{study}",
+        ),
+    log:
+        "results/{study}/logs/report.log",
+    conda:
+        "../envs/gearcrack.yaml"
+    params:
+        study="{study}",
+    message:
+        "Study report of {wildcards.study}: execute notebooks/study_report.ipynb, render HTML"
+    script:
+        "../scripts/render_report.py"
