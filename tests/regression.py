@@ -1,5 +1,4 @@
-"""Data and figure regression against ``tests/reference/`` (used by the tests and by
-``make references``).
+"""Data and figure regression against ``tests/reference/`` (tests and ``make references``).
 
 The reference holds the figures of the default study (PNG) and an extract of its data
 (stiffness curves, a few signals, every indicator, the validation numbers).  Tolerances follow

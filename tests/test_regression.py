@@ -113,7 +113,8 @@ def test_editing_one_figure_reruns_that_figure_alone(workdir):
     with open(workdir / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
         code.write("# edited\n")
     result = _snakemake(workdir, "-n")
-    assert _planned_jobs(result) == {"figure": 2, "all": 1}  # one per study
+    # The figure of each study, and the two study reports that embed it.
+    assert _planned_jobs(result) == {"figure": 2, "report": 2, "all": 1}
     assert "fig_3_2" in result.stdout and "fig_3_12" not in result.stdout
     assert _snakemake(workdir, "-j2").returncode == 0
 
@@ -129,7 +130,7 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     assert jobs["simulate"] == 6 and jobs["gather_signals"] == 1
     assert jobs["indicators"] == 1 and jobs["validation"] == 1
     # Figures of chapters 4-5 of this study, not the stiffness figures of chapter 3.
-    assert jobs["figure"] == 20
+    assert jobs["figure"] == 20 and jobs["report"] == 1
 
 
 def test_rerun_gives_identical_numbers(workdir):
