@@ -115,7 +115,8 @@ def test_editing_one_figure_reruns_that_figure_alone(workdir):
     result = _snakemake(workdir, "-n")
     # The figure of each study, and the two study reports that embed it.
     assert _planned_jobs(result) == {"figure": 2, "report": 2, "all": 1}
-    assert "fig_3_2" in result.stdout and "fig_3_12" not in result.stdout
+    figures = set(re.findall(r"Figure (fig_\w+) of study (\w+)", result.stdout))
+    assert figures == {("fig_3_2", STUDY), ("fig_3_2", "thesis_ode15s")}
     assert _snakemake(workdir, "-j2").returncode == 0
 
 
@@ -174,3 +175,36 @@ def test_comparison_reports_a_perturbed_parameter(workdir):
     )
     assert len(figure_problems) == 1 and figure_problems[0].startswith("fig_3_2.png: RMS")
     assert (OUTPUT / "perturbed" / "fig_3_2-failed-diff.png").exists()
+
+
+def test_failing_study_destroys_nothing(workdir):
+    """A broken study stops before any job runs; every existing result stays as it was."""
+    before = {p: p.stat().st_mtime_ns for p in (workdir / "results").rglob("*") if p.is_file()}
+    cfg = copy.deepcopy(config.load_yaml(workdir / "config/config.yaml"))
+    broken = copy.deepcopy(cfg["study_settings"]["example_metric"])
+    broken["record"]["duration_s"] = 0.01  # shorter than a revolution
+    cfg["study_settings"]["broken"] = broken
+    cfg["studies"] = [STUDY, "broken"]
+    bad = workdir / "broken.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    result = _snakemake(workdir, "-j2", "--configfile", str(bad))
+    assert result.returncode != 0
+    assert "study_settings.broken.record.duration_s" in result.stderr
+    after = {p: p.stat().st_mtime_ns for p in (workdir / "results").rglob("*") if p.is_file()}
+    assert after == before
+
+
+def test_example_gearbox_end_to_end(workdir):
+    """The second shipped gearbox, on its coarse grid: every stage, figure and report."""
+    result = _snakemake(workdir, "-j2", "--config", "studies=[example_metric]")
+    assert result.returncode == 0, result.stderr[-3000:]
+    base = workdir / "results" / "example_metric"
+    figures = {p.name for p in (base / "figures").glob("fig_*.png")}
+    assert figures == {p.name for p in REFERENCE.glob("fig_*.png")}
+    assert (base / "report.html").stat().st_size > 100_000
+    signals = xr.load_dataset(base / "signals.nc", engine="netcdf4")
+    assert signals.attrs["mesh_frequency"] == 25 * 25.0  # N1 f1, derived, not copied
+    assert signals.sizes["time"] == 2400  # 0.12 s at 20 kHz: three revolutions
+    indicators = xr.load_dataset(base / "indicators.nc", engine="netcdf4")
+    kurtosis = indicators["indicator_value"].sel(signal="original", indicator="kurtosis")
+    assert float(kurtosis[-1]) > 2 * float(kurtosis[0])  # the deepest crack stands out

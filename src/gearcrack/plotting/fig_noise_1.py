@@ -1,0 +1,120 @@
+"""Noise figure 1: earliest detection level against SNR, one panel per signal kind."""
+
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from gearcrack.noise_study import SIGNAL_NAMES
+
+MARKERS = "osD^v<>pPX*hd"
+
+
+def snr_positions(snrs: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    """Axis positions of the SNRs (an infinite SNR one step right of the largest), labels."""
+    finite = np.sort(snrs[np.isfinite(snrs)])
+    step = float(np.median(np.diff(finite))) if finite.size > 1 else 10.0
+    top = float(finite.max()) if finite.size else 0.0
+    x = np.where(np.isinf(snrs), top + step, snrs)
+    labels = ["no noise" if math.isinf(s) else f"{s:g}" for s in snrs]
+    return x, labels
+
+
+def make_figure(noise: xr.Dataset) -> Figure:
+    """Earliest detection level [% crack] of each indicator against SNR, per signal kind."""
+    first = noise["earliest_detection_level"].transpose("snr_db", "signal", "indicator")
+    values = noise["indicator_value"]
+    applicable = (
+        values.notnull()
+        .any(("realization", "crack_level"))
+        .transpose("snr_db", "signal", "indicator")
+    )
+    snrs = noise["snr_db"].to_numpy()
+    x, labels = snr_positions(snrs)
+    order = np.argsort(x)
+    levels = noise["crack_level"].to_numpy()[noise["detection_candidate"].to_numpy()]
+    top = float(levels.max())
+    nd = top + 9.0  # the "not detected" row
+    signals = noise["signal"].to_numpy().astype(str).tolist()
+    indicators = noise["indicator"].to_numpy().astype(str).tolist()
+    colors = {name: plt.get_cmap("tab20")(i % 20) for i, name in enumerate(indicators)}
+    span = float(np.ptp(x)) or 10.0
+    dodge = np.linspace(-0.018, 0.018, len(indicators)) * span
+    ncols = 3
+    nrows = math.ceil((len(signals) + 1) / ncols)
+    fig, axes = plt.subplots(
+        nrows,
+        ncols,
+        figsize=(13, 4.2 * nrows + 0.6),
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+    flat = axes.ravel()
+    for ax, signal in zip(flat, signals, strict=False):
+        gi = signals.index(signal)
+        for ii, name in enumerate(indicators):
+            ok = applicable.to_numpy()[:, gi, ii]
+            if not ok.any():
+                continue
+            f = first.to_numpy()[:, gi, ii]
+            y = np.where(np.isnan(f), nd, f)
+            xs = x + dodge[ii]
+            sel = order[ok[order]]
+            lw = 2.4 if name == "frequency_fgp" else 1.1  # the thesis's most sensitive one
+            ax.plot(xs[sel], y[sel], "-", color=colors[name], lw=lw, alpha=0.8)
+            det = sel[~np.isnan(f[sel])]
+            miss = sel[np.isnan(f[sel])]
+            mk = MARKERS[ii % len(MARKERS)]
+            ax.plot(xs[det], y[det], mk, color=colors[name], ms=6, mec="k", mew=0.4)
+            ax.plot(xs[miss], y[miss], mk, color=colors[name], ms=6, mfc="white", mew=1.3)
+        ax.axhspan(top + 4.5, nd + 6, color="0.88", zorder=0)
+        ax.axhline(top + 4.5, color="0.4", lw=0.8)
+        ax.set_title(SIGNAL_NAMES.get(signal, signal), loc="left")
+        ax.set_ylim(0, nd + 6)
+    for ax in flat[len(signals) :]:
+        ax.axis("off")
+    yticks = np.arange(0, top + 1, 10)
+    for ax in axes[:, 0]:
+        ax.set_yticks([*yticks, nd], [f"{t:g}" for t in yticks] + ["not\ndetected"])
+        ax.set_ylabel("earliest detection level [% crack]")
+    for ax in flat[: len(signals)]:
+        ax.set_xticks(x[order], [labels[i] for i in order])
+        ax.set_xlim(x.min() - 0.08 * span, x.max() + 0.08 * span)
+        ax.tick_params(labelbottom=True)
+        ax.set_xlabel("SNR [dB]")
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=colors[name],
+            lw=2.4 if name == "frequency_fgp" else 1.1,
+            marker=MARKERS[i % len(MARKERS)],
+            mec="k",
+            mew=0.4,
+            ms=6,
+        )
+        for i, name in enumerate(indicators)
+    ]
+    handles.append(Line2D([], [], ls="", marker="o", color="0.3", mfc="white", mew=1.3, ms=6))
+    names = [
+        f"{name} (thesis: most sensitive)" if name == "frequency_fgp" else name
+        for name in indicators
+    ] + ["open marker: not detected"]
+    legend_ax = flat[len(signals)] if len(flat) > len(signals) else None
+    if legend_ax is not None:
+        legend_ax.legend(handles, names, loc="center", ncols=2, title="indicator", frameon=False)
+    else:
+        fig.legend(handles, names, loc="outside lower center", ncols=7)
+    a = noise.attrs
+    fig.suptitle(
+        "Earliest crack level detected with probability ≥ "
+        f"{float(a.get('required_probability', 0.9)):g} at a false-alarm rate of "
+        f"{float(a.get('false_alarm', 0.02)):g} ({noise.sizes['realization']} noisy campaigns "
+        "per SNR)"
+    )
+    return fig
