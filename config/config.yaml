@@ -81,6 +81,24 @@ study_settings:
         fgp_percent: 1  # rise of FGP / FGP1 above the reference value, percentage points
         frequency_fgp_percent: 1  # rise of the frequency-domain FGP above healthy
 
+    # Beyond the thesis: the indicators under measurement noise (noise.nc,
+    # noise_detection.csv/.md, noise figures 1-4).  White Gaussian noise at each SNR
+    # (20 log10 of the healthy vibration RMS over the noise std); each realization is one
+    # monitoring campaign with its own noisy healthy reference and baselines.
+    noise: &thesis_noise
+      snr_db: [40, 20, 10, 0]
+      realizations: 100  # >= 2/false_alarm - 1 = 99 for the two-sided quantile thresholds
+      seed: 20261214
+      noise_model: white
+      method2_reference: record  # one noisy healthy record (synchronous: its TSA part)
+      tsa_method: fourier
+      false_alarm: 0.02  # healthy threshold: 1 % in each tail (FGPs: 2 % one-sided, up)
+      required_probability: 0.9  # detected where >= 90 % of the campaigns alarm
+      threshold: quantile
+      rising_indicators: [fgp, fgp1, frequency_fgp]  # exceedance counts: one-sided up
+      example_levels_percent: [0, 20, 40, 60, 80]  # TSA residual of noise figure 4
+      figure_snr_db: 20  # SNR of noise figures 2 and 3
+
     # Set our numbers beside the thesis's in validation.csv/.md, with the solver-emulating
     # study next to them (when it is built too).
     validation:
@@ -105,6 +123,7 @@ study_settings:
       settling_time_s: 0
     record: *thesis_record
     analysis: *thesis_analysis
+    noise: *thesis_noise
 
   # A second, metric gearbox on a coarse crack grid (run end to end by the test suite):
   #   snakemake -j2 --config 'studies=[example_metric]'

@@ -378,7 +378,7 @@ def noise_dataset(
         (snr_db, signal, indicator, crack_level); ``earliest_detection_level``
         (snr_db, signal, indicator) [percent, NaN if not detected]; and the TSA-residual example
         ``tsa_residual_example`` (noise-free) and ``tsa_residual_example_noisy`` (realization 0
-        at the highest finite SNR) on (crack_level_example, angle).  Every variable has
+        at the SNR nearest ``figure_snr_db``) on (crack_level_example, angle).  Every variable has
         ``units`` and ``long_name``; global attributes record the settings.
     """
     cfg = resolve_settings(settings)
@@ -439,7 +439,7 @@ def noise_dataset(
         levels[candidates], prob[..., candidates], cfg["required_probability"]
     )
 
-    # The TSA residual example: noise-free, and realization 0 at the highest finite SNR.
+    # The TSA residual example: noise-free, and realization 0 at the figure SNR.
     ex_idx = list(dict.fromkeys(an.level_nearest(levels, p) for p in cfg["example_levels_percent"]))
     angle = tsa_mod.nominal_shaft_angle(x.shape[1], fs, f1)
     m_rev, teeth = int(used["samples_per_revolution"]), int(used["teeth"])

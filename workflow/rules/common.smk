@@ -31,6 +31,10 @@ def all_targets():
             f"results/{study}/{name}"
             for name in ("residuals.nc", "indicators.nc", "detection.csv", "detection.md")
         ]
+        targets += [
+            f"results/{study}/{name}"
+            for name in ("noise.nc", "noise_detection.csv", "noise_detection.md")
+        ]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
         if STUDIES[study].settings["validation"]["against_thesis"]:
             targets += [f"results/{study}/validation.{ext}" for ext in ("csv", "md")]
@@ -52,6 +56,16 @@ UPSTREAM = {
         "dynamics",
         "record",
         "analysis",
+    ),
+    "noise": (
+        "gearbox",
+        "crack",
+        "stiffness",
+        "fourier",
+        "dynamics",
+        "record",
+        "analysis",
+        "noise",
     ),
 }
 
@@ -99,6 +113,11 @@ def record_settings(wildcards):
 def analysis_settings(wildcards):
     """The study's chapter-5 analysis settings (gearcrack.analysis)."""
     return canonical(STUDIES[wildcards.study].settings["analysis"])
+
+
+def noise_settings(wildcards):
+    """The study's measurement-noise settings (gearcrack.noise_study)."""
+    return canonical(STUDIES[wildcards.study].settings["noise"])
 
 
 def validation_inputs(wildcards):
@@ -172,6 +191,10 @@ FIGURE_DATA = {
     "fig_5_10": ["indicators"],
     "fig_5_11": ["indicators"],
     "fig_5_12": ["indicators"],
+    "fig_noise_1": ["noise"],
+    "fig_noise_2": ["noise"],
+    "fig_noise_3": ["noise"],
+    "fig_noise_4": ["noise", "stiffness"],
 }
 FIGURES = list(FIGURE_DATA)
 
@@ -195,6 +218,7 @@ CHAPTERS = {
     "3": "Chapter 3: mesh stiffness",
     "4": "Chapter 4: dynamic simulation",
     "5": "Chapter 5: fault detection",
+    "noise": "Beyond the thesis: measurement noise",
 }
 
 

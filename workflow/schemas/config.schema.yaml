@@ -117,6 +117,59 @@ $defs:
               change_percent: {type: number, exclusiveMinimum: 0, default: 10}
               fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
               frequency_fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
+      noise:
+        description: >-
+          beyond the thesis: indicators under measurement noise, Monte Carlo detection
+          statistics and synchronous averaging (gearcrack.noise_study)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          snr_db:
+            description: SNRs [dB] against the healthy signal's AC RMS; .inf means no noise
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number}
+            default: [40, 20, 10, 0]
+          realizations:
+            description: campaigns per SNR (>= 2/false_alarm - 1 for two-sided quantiles)
+            type: integer
+            minimum: 1
+            default: 100
+          seed: {type: integer, minimum: 0, default: 20261214}
+          noise_model: {enum: [white, bandlimited], default: white}
+          band_hz:
+            description: "[f_lo, f_hi] of the bandlimited noise model"
+            type: ["array", "null"]
+            items: {type: number, minimum: 0}
+            minItems: 2
+            maxItems: 2
+            default: null
+          method2_reference: {enum: [record, synchronous], default: record}
+          reference_records: {type: integer, minimum: 1, default: 1}
+          tsa_method: {enum: [fourier, cubic, linear], default: fourier}
+          false_alarm: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.02}
+          required_probability:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.9
+          threshold: {enum: [quantile, gaussian], default: quantile}
+          rising_indicators:
+            description: indicators tested one-sided (up); the others in both tails
+            type: array
+            uniqueItems: true
+            items:
+              enum: [rms, kurtosis, s_r, s_alpha, crest_factor, peak, fgp, fgp1, fm4, na4, m6a,
+                m8a, frequency_fgp]
+            default: [fgp, fgp1, frequency_fgp]
+          example_levels_percent:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 100}
+            default: [0, 20, 40, 60, 80]
+          figure_snr_db: {type: number, default: 20}
       validation:
         description: compare this study's numbers with the thesis's (validation.csv/.md)
         type: object
