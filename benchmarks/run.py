@@ -7,6 +7,9 @@ Measures, side by side in one run on this machine:
   (finite differences, the naive baseline), at tolerances that make the baseline agree with
   ours to 0.1 % of the vibration's RMS; the baseline integrates from the static equilibrium
   through a settling time.
+* the whole default study cold (``snakemake -j2`` from an empty results/ in a temporary copy
+  of the working tree), a no-op rerun, and the rerun after editing one figure's code;
+* the scaling table of ``benchmarks/scaling.py`` (10, 100, 1000 levels; 0.1 s and 1 s).
 Writes ``results/benchmarks.json`` and prints a table.
 """
 
@@ -15,7 +18,10 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -38,6 +44,48 @@ def timed(function, repeat=1):
         result = function()
         best = min(best, time.perf_counter() - start)
     return best, result
+
+
+def _snakemake(workdir: Path, *args: str) -> float:
+    """Wall time of one snakemake run in ``workdir`` [s]."""
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    start = time.perf_counter()
+    subprocess.run(
+        [str(Path(sys.executable).parent / "snakemake"), *args],
+        cwd=workdir,
+        env=env,
+        check=True,
+        capture_output=True,
+    )
+    return time.perf_counter() - start
+
+
+def workflow_timings() -> dict[str, float]:
+    """Cold study, no-op rerun and one edited figure, in a temporary copy of the tree."""
+    listed = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = Path(tmp)
+        for name in listed:
+            source, target = ROOT / name, copy / name
+            if not (source.is_file() or source.is_symlink()):
+                continue
+            target.parent.mkdir(parents=True, exist_ok=True)
+            if source.is_symlink():
+                target.symlink_to(os.readlink(source))
+            else:
+                shutil.copy2(source, target)
+        cold = _snakemake(copy, "-j2")
+        noop = _snakemake(copy, "-j2")
+        with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
+            code.write("# edited\n")
+        edited = _snakemake(copy, "-j2")
+    return {"study_cold_s": cold, "study_noop_s": noop, "edit_one_figure_s": edited}
 
 
 def main() -> int:
@@ -85,6 +133,11 @@ def main() -> int:
         results[f"{name}_s"] = seconds
         results[f"{name}_ratio"] = seconds / ours_time
         results[f"{name}_max_difference_of_rms"] = float(np.max(np.abs(y - y_ours)) / y_ours.std())
+    results |= workflow_timings()
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import scaling  # noqa: PLC0415 (a sibling script, not a package)
+
+    results["scaling"] = scaling.main()
     results["conditions"] = {
         "cpu_count": os.cpu_count(),
         "load_average_1min": os.getloadavg()[0],
@@ -98,7 +151,14 @@ def main() -> int:
     out.write_text(json.dumps(results, indent=2) + "\n")
     width = max(map(len, results))
     for key, value in results.items():
-        print(f"{key:<{width}}  {value}")
+        if key != "scaling":
+            print(f"{key:<{width}}  {value}")
+    print("\nscaling: levels  record [s]  wall [s]  peak RSS [MiB]  gathered [MiB]")
+    for case in results["scaling"]:
+        print(
+            f"         {case['levels']:>6}  {case['duration_s']:>10}  {case['wall_s']:>8.1f}"
+            f"  {case['peak_rss_mib']:>14.0f}  {case['gathered_mib']:>14.1f}"
+        )
     return 0
 
 

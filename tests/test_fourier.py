@@ -110,3 +110,11 @@ def test_grid_integral_equals_pointwise_integral(stiffness_rows, steps):
         rtol=1e-11,
         atol=1e-9 * float(trig.integral(grid[-1])),
     )
+
+
+def test_grid_values_equal_pointwise_values(stiffness_rows):
+    t, k = stiffness_rows
+    product, _ = fit_product_series(t, k[1], FM, F1, 40, 80)
+    trig = TrigSeries.from_series(product, F1)
+    grid = np.arange(4097) / 4096 / F1
+    np.testing.assert_allclose(trig.grid_values(4096), trig(grid), rtol=1e-11)

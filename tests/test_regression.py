@@ -130,8 +130,8 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     assert "stiffness" not in jobs
     assert jobs["simulate"] == 6 and jobs["gather_signals"] == 1
     assert jobs["indicators"] == 1 and jobs["validation"] == 1
-    # Figures of chapters 4-5 of this study, not the stiffness figures of chapter 3.
-    assert jobs["figure"] == 20 and jobs["report"] == 1
+    # Figures of chapters 4-5 and the 4 noise figures of this study, not chapter 3's.
+    assert jobs["figure"] == 8 + 12 + 4 and jobs["report"] == 1 and jobs["noise"] == 1
 
 
 def test_rerun_gives_identical_numbers(workdir):

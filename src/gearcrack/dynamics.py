@@ -463,6 +463,28 @@ def simulate_ivp(
     return Record(times, solution.y.T)
 
 
+def _fast_scalar_stiffness(stiffness, period: float, samples: int = 1 << 16):
+    """k_t(t) for one scalar t at a time, cheaply: a solver calls it tens of thousands of times.
+
+    Tabulates one period on ``samples`` points (2^16: 0.5 microsecond spacing at 30 Hz, far
+    finer than the 22.8 kHz highest mesh harmonic) and interpolates linearly.
+    """
+    if hasattr(stiffness, "grid_values"):
+        table = stiffness.grid_values(samples)
+    else:
+        table = np.asarray(stiffness(np.arange(samples + 1) * period / samples), dtype=float)
+    values = table.tolist()
+    spacing = period / samples
+
+    def k_at(t: float) -> float:
+        phase = (t % period) / spacing
+        j = min(int(phase), samples - 1)
+        frac = phase - j
+        return values[j] + (values[j + 1] - values[j]) * frac
+
+    return k_at
+
+
 def simulate_absolute_ivp(
     model: GearboxModel,
     stiffness: StiffnessFunction,
@@ -495,18 +517,21 @@ def simulate_absolute_ivp(
     stiff1 = inv_m @ mesh
     force = inv_m @ model.external_load
 
+    base = np.zeros((12, 12))
+    base[:6, 6:] = np.eye(6)
+    base[6:, :6] = -stiff0
+    base[6:, 6:] = -damp0
+    per_k = np.zeros((12, 12))
+    per_k[6:, :6] = -stiff1
+    per_k[6:, 6:] = -model.mesh_damping_factor * stiff1
+    load = np.concatenate([np.zeros(6), force])
+    k_at = _fast_scalar_stiffness(stiffness, 1 / shaft_frequency)
+
     def matrix(t):
-        k = float(stiffness(np.array([t]))[0])
-        a = np.zeros((12, 12))
-        a[:6, 6:] = np.eye(6)
-        a[6:, :6] = -(stiff0 + k * stiff1)
-        a[6:, 6:] = -(damp0 + model.mesh_damping_factor * k * stiff1)
-        return a
+        return base + k_at(t) * per_k
 
     def rhs(t, x):
-        out = matrix(t) @ x
-        out[6:] += force
-        return out
+        return base @ x + k_at(t) * (per_k @ x) + load
 
     reduced = linear_system(model)
     grid = np.linspace(0.0, 1 / shaft_frequency, 4096, endpoint=False)

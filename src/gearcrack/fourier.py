@@ -184,6 +184,17 @@ class TrigSeries:
         start = self._evaluate(np.zeros(1), periodic)[0]
         return self.coefficients[0].real * t + self._evaluate(t, periodic) - start
 
+    def grid_values(self, steps: int) -> FloatArray:
+        """f at t_j = j period / steps, j = 0..steps, by one FFT (exact; steps > 2H)."""
+        if steps <= 2 * (self.coefficients.size - 1):
+            return self(np.arange(steps + 1) * self.period / steps)
+        spectrum = np.zeros(steps, dtype=complex)
+        n = np.arange(1, self.coefficients.size)
+        spectrum[n] = self.coefficients[1:]
+        spectrum[-n] += np.conj(self.coefficients[1:])
+        values = (np.fft.ifft(spectrum) * steps).real + self.coefficients[0].real
+        return np.append(values, values[0])
+
     def grid_integral(self, steps: int) -> FloatArray:
         """:meth:`integral` at t_j = j period / steps, j = 0..steps, by one FFT (exact)."""
         size = max(steps, 2 * self.coefficients.size + 1)

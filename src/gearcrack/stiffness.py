@@ -42,6 +42,10 @@ FloatArray = NDArray[np.float64]
 #: section keeps (Cases 3-4).  0 is the printed model, whose section reaches zero in Case 4.
 DEFAULT_MIN_SECTION_FRACTION = 0.0
 
+#: Crack levels whose quadrature is evaluated at once (bounds memory; any size gives the same
+#: numbers).
+CRACK_BATCH = 32
+
 
 @dataclass(frozen=True)
 class Crack:
@@ -299,12 +303,19 @@ def mesh_stiffness(
     in_contact = int(math.ceil(pair.contact_angle / step))  # samples of one pair's contact
     roll = np.arange(in_contact) * step
     healthy = pair_stiffness(pair, pair.alpha1_start + roll, nodes=nodes)[0]
-    cracked = pair_stiffness(
-        pair,
-        pair.alpha1_start + roll,
-        cracks,
-        nodes=nodes,
-        min_section_fraction=min_section_fraction,
+    # Cracks in batches: the quadrature arrays are (batch, contact samples, nodes), so memory
+    # stays bounded however many crack levels a study has.
+    cracked = np.vstack(
+        [
+            pair_stiffness(
+                pair,
+                pair.alpha1_start + roll,
+                cracks[i : i + CRACK_BATCH],
+                nodes=nodes,
+                min_section_fraction=min_section_fraction,
+            )
+            for i in range(0, len(cracks), CRACK_BATCH)
+        ]
     )
     # Stiffness of a healthy tooth at every sample of the revolution, per tooth, then summed.
     since_entry = np.arange(theta.size)[None, :] - samples_per_mesh * np.arange(n1)[:, None]

@@ -1,0 +1,106 @@
+"""Scaling of the pipeline's per-level work with the number of crack levels and record length.
+
+``python benchmarks/scaling.py`` runs each case in a fresh subprocess (so peak memory is the
+case's own) and prints one JSON line per case: wall time [s] and peak resident memory [MiB]
+of stiffness -> Fourier fit -> simulation -> per-chunk NetCDF -> gather, for the thesis
+gearbox with N crack levels spread evenly over 0-79 %.  Called by ``benchmarks/run.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from gearcrack import config, io
+from gearcrack.simulation import simulate_level
+from gearcrack.stiffness import mesh_stiffness
+
+ROOT = Path(__file__).resolve().parents[1]
+CASES = [(10, 0.1), (100, 0.1), (1000, 0.1), (10, 1.0), (100, 1.0)]
+CHUNK = 12
+
+
+def run_case(levels: int, duration: float) -> dict:
+    """One case in this process: returns wall time and peak memory."""
+    start = time.perf_counter()
+    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
+    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis"]
+    settings = study.settings
+    angle = math.radians(settings["crack"]["angle_deg"])
+    full = study.pair.full_crack_length(angle)
+    cracks = [
+        config.crack_from_length(study.pair, f * 0.79 * full, angle)
+        for f in np.linspace(0, 1, levels)
+    ]
+    theta, k = mesh_stiffness(
+        study.pair,
+        cracks,
+        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
+        cracked_tooth=settings["crack"]["cracked_tooth"],
+    )
+    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    record = {**settings["record"], "duration_s": duration}
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = []
+        for first in range(0, levels, CHUNK):
+            chunk = [
+                simulate_level(
+                    model,
+                    theta,
+                    k[i],
+                    healthy=i == 0,
+                    n_pinion=study.pair.n_pinion,
+                    shaft_frequency=config.shaft_frequency(study.gearbox),
+                    dynamics=settings["dynamics"],
+                    fourier_settings=settings["fourier"],
+                    record=record,
+                ).expand_dims(crack_level=[float(i)])
+                for i in range(first, min(first + CHUNK, levels))
+            ]
+            path = Path(tmp) / f"{first:05d}.nc"
+            io.write_netcdf(xr.concat(chunk, dim="crack_level"), path)
+            paths.append(path)
+            del chunk
+        gathered = xr.concat(
+            [xr.load_dataset(p, engine="netcdf4") for p in paths], dim="crack_level"
+        )
+        io.write_netcdf(gathered, Path(tmp) / "signals.nc")
+        size = (Path(tmp) / "signals.nc").stat().st_size
+    return {
+        "levels": levels,
+        "duration_s": duration,
+        "wall_s": time.perf_counter() - start,
+        "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "gathered_mib": size / 2**20,
+    }
+
+
+def main() -> list[dict]:
+    """Run every case in its own subprocess; return their results."""
+    results = []
+    for levels, duration in CASES:
+        out = subprocess.run(
+            [sys.executable, __file__, str(levels), str(duration)],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        results.append(json.loads(out.stdout.strip().splitlines()[-1]))
+        print(json.dumps(results[-1]), flush=True)
+    return results
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 3:
+        print(json.dumps(run_case(int(sys.argv[1]), float(sys.argv[2]))))
+    else:
+        main()
