@@ -185,7 +185,7 @@ class TrigSeries:
         return self.coefficients[0].real * t + self._evaluate(t, periodic) - start
 
     def grid_values(self, steps: int) -> FloatArray:
-        """F at t_j = j period / steps, j = 0..steps, by one FFT (exact; steps > 2H)."""
+        """Values f(t_j) at t_j = j period / steps, j = 0..steps, by one FFT (exact)."""
         if steps <= 2 * (self.coefficients.size - 1):
             return self(np.arange(steps + 1) * self.period / steps)
         spectrum = np.zeros(steps, dtype=complex)
