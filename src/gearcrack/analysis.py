@@ -60,7 +60,6 @@ reproduce the thesis except where noted):
 from __future__ import annotations
 
 import copy
-import csv
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -70,6 +69,7 @@ import numpy as np
 import xarray as xr
 
 from gearcrack import indicators as ind
+from gearcrack import io
 from gearcrack import residuals as res
 
 __all__ = [
@@ -915,21 +915,7 @@ def write_detection_csv(rows: Sequence[Mapping[str, Any]], path: str | Path) -> 
     path
         Output file.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=_CSV_FIELDS, lineterminator="\n")
-        writer.writeheader()
-        for row in rows:
-            writer.writerow(
-                {key: ("" if row[key] is None else _csv_value(row[key])) for key in _CSV_FIELDS}
-            )
-
-
-def _csv_value(value: Any) -> Any:
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return value
+    io.write_rows_csv(rows, path, _CSV_FIELDS)
 
 
 def write_detection_markdown(

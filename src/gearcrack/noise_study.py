@@ -70,7 +70,6 @@ Method 1 variant, the baseline levels and ``threshold_sigma`` / ``std_ddof`` of 
 from __future__ import annotations
 
 import copy
-import csv
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -83,7 +82,7 @@ import xarray as xr
 from scipy import stats
 
 from gearcrack import analysis as an
-from gearcrack import noise
+from gearcrack import io, noise
 from gearcrack import tsa as tsa_mod
 
 __all__ = [
@@ -779,12 +778,6 @@ _CSV_FIELDS = (
 )
 
 
-def _csv_value(value: Any) -> Any:
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    return value
-
-
 def write_noise_detection_csv(rows: Sequence[Mapping[str, Any]], path: str | Path) -> None:
     """Write :func:`noise_detection_table` rows as CSV (empty cells where not detected).
 
@@ -795,15 +788,7 @@ def write_noise_detection_csv(rows: Sequence[Mapping[str, Any]], path: str | Pat
     path
         Output file.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=_CSV_FIELDS, lineterminator="\n")
-        writer.writeheader()
-        for row in rows:
-            writer.writerow(
-                {key: ("" if row[key] is None else _csv_value(row[key])) for key in _CSV_FIELDS}
-            )
+    io.write_rows_csv(rows, path, _CSV_FIELDS)
 
 
 def _snr_text(snr: float) -> str:

@@ -10,7 +10,6 @@ artefacts.
 
 from __future__ import annotations
 
-import csv
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +18,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearcrack import analysis
+from gearcrack import analysis, io
 
 
 @dataclass(frozen=True)
@@ -418,10 +417,7 @@ def _round(value: float | str) -> float | str:
 
 def write_csv(rows: list[dict[str, Any]], path: str | Path) -> None:
     """Write the rows as CSV with the columns in the order of the first row."""
-    with open(path, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    io.write_rows_csv(rows, path, list(rows[0]))
 
 
 def write_markdown(rows: list[dict[str, Any]], path: str | Path, study: str) -> None:
