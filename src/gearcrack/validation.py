@@ -356,7 +356,6 @@ def study_results(
     thesis_variant = {**settings, "method1_variant": "thesis"}
     variant_residuals = analysis.residual_signals(signals, thesis_variant)
     variant = analysis.indicator_dataset(signals, variant_residuals, thesis_variant)
-    del residuals  # ours are already summarized in indicators
     return {
         "stiffness": stiffness,
         "signals": signals,

@@ -124,13 +124,13 @@ def validation_inputs(wildcards):
     """The study's results and, when it is built too, the companion study's."""
     inputs = {
         stage: f"results/{wildcards.study}/{stage}.nc"
-        for stage in ("stiffness", "signals", "residuals", "indicators")
+        for stage in ("stiffness", "signals", "indicators")
     }
     companion = STUDIES[wildcards.study].settings["validation"].get("companion")
     if companion in STUDIES:
         inputs |= {
             f"companion_{stage}": f"results/{companion}/{stage}.nc"
-            for stage in ("stiffness", "signals", "residuals", "indicators")
+            for stage in ("stiffness", "signals", "indicators")
         }
     return inputs
 

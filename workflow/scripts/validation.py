@@ -11,7 +11,7 @@ from gearcrack import validation
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
-STAGES = ("stiffness", "signals", "residuals", "indicators")
+STAGES = ("stiffness", "signals", "indicators")
 
 
 def results(prefix, settings):
