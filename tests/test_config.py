@@ -213,3 +213,24 @@ def test_snakemake_reports_bad_config_without_traceback(workflow_config, tmp_pat
     assert "record.sample_rate_hz: -5 is less than or equal to the minimum of 0" in result.stderr
     assert "Traceback" not in result.stderr + result.stdout
     assert 'File "' not in result.stderr
+
+
+@pytest.mark.parametrize(
+    ("speed", "rate", "duration", "expected"),
+    [(30.0, 1e4, 0.11, 0.1), (25.0, 2e4, 0.13, 0.12), (27.0, 1e4, 0.25, 2222 / 1e4)],
+)
+def test_whole_revolutions_shortens_the_record(speed, rate, duration, expected):
+    record = {"sample_rate_hz": rate, "duration_s": duration, "whole_revolutions": True}
+    config.whole_revolutions(record, speed)
+    assert record["duration_s"] == pytest.approx(expected, rel=1e-12)
+    samples = record["duration_s"] * rate
+    revolutions = record["duration_s"] * speed
+    assert samples == pytest.approx(round(samples))
+    # Exact where fs / f1 allows; else (27 Hz at 10 kHz) within half a sample.
+    assert abs(revolutions - round(revolutions)) <= 0.5 * speed / rate + 1e-12
+
+
+def test_whole_revolutions_off_leaves_the_record():
+    record = {"sample_rate_hz": 1e4, "duration_s": 0.11, "whole_revolutions": False}
+    config.whole_revolutions(record, 30.0)
+    assert record["duration_s"] == 0.11

@@ -247,6 +247,11 @@ def load_studies(
             problems.append(f"{where}.{err}")
             continue
         study = Study(name, settings, gearbox, pair, levels)
+        try:
+            whole_revolutions(settings["record"], shaft_frequency(gearbox))
+        except ValueError as err:
+            problems.append(f"{where}.record.whole_revolutions: {err}")
+            continue
         errors, cautions = study_problems(study)
         problems += [f"{where}.{e}" for e in errors]
         if warnings is not None:
@@ -419,6 +424,28 @@ def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
             masses[f"{name}_mass_kg"] = mass
             masses[f"{name}_inertia_kg_m2"] = mass * radius**2 / 2
     return masses
+
+
+def whole_revolutions(record: dict[str, Any], shaft_frequency_hz: float) -> None:
+    """With ``record.whole_revolutions``, shorten ``duration_s`` to whole shaft revolutions.
+
+    The longest record within the given duration that holds an integer number of revolutions
+    and an integer number of samples (:func:`gearcrack.tsa.whole_revolution_record`), so that
+    every shaft order falls on an FFT bin and synchronous averaging is exact (the thesis's
+    remark at the end of ch. 5); where the sample rate allows no such record, whole
+    revolutions to within half a sample.
+    """
+    if not record.get("whole_revolutions", False):
+        return
+    from gearcrack.tsa import whole_revolution_record  # noqa: PLC0415
+
+    args = (record["duration_s"], shaft_frequency_hz, record["sample_rate_hz"])
+    try:
+        samples, _ = whole_revolution_record(*args)
+    except ValueError:
+        # fs / f1 admits no exact record this short: whole revolutions to half a sample.
+        samples, _ = whole_revolution_record(*args, exact=False)
+    record["duration_s"] = samples / record["sample_rate_hz"]
 
 
 def shaft_frequency(gearbox: dict[str, Any]) -> float:

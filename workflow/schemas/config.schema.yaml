@@ -90,6 +90,12 @@ $defs:
         properties:
           sample_rate_hz: {$ref: "#/$defs/positive"}
           duration_s: {$ref: "#/$defs/positive"}
+          whole_revolutions:
+            description: >-
+              shorten duration_s to the longest record of whole shaft revolutions with a whole
+              number of samples (exact synchronous averaging, shaft orders on FFT bins)
+            type: boolean
+            default: false
       analysis:
         description: chapter-5 residuals, indicators and detection (gearcrack.analysis)
         type: object
