@@ -349,7 +349,6 @@ def study_results(
     stiffness: xr.Dataset,
     signals: xr.Dataset,
     indicators: xr.Dataset,
-    residuals: xr.Dataset,
     settings: Mapping[str, Any],
 ) -> dict[str, Any]:
     """What the checks read: the datasets and the detection tables (ours, thesis variant)."""
