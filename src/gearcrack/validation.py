@@ -78,7 +78,9 @@ def _max_change_below(results, signal, indicator, level):
 
 
 def _sk(results, frequency):
-    return float(results["indicators"]["spectral_kurtosis"].sel(frequency=frequency))
+    return float(
+        results["indicators"]["spectral_kurtosis"].sel(frequency=frequency, method="nearest")
+    )
 
 
 def _sk_argmax(results, name="spectral_kurtosis"):
