@@ -436,7 +436,6 @@ def simulate_ivp(
     With ``jacobian=True`` the solver gets the analytic Jacobian A0 + k_t(t) A1; without it,
     finite differences (the naive baseline of the benchmarks).
     """
-    from scipy.integrate import solve_ivp  # noqa: PLC0415 (not needed on the default path)
 
     def rhs(t, x):
         return system.a0 @ x + float(stiffness(np.array([t]))[0]) * (system.a1 @ x) + system.b
@@ -445,9 +444,24 @@ def simulate_ivp(
         return system.matrix(float(stiffness(np.array([t]))[0]))
 
     if x0 is None:
-        grid = np.linspace(0.0, stiffness.period, 4096, endpoint=False)
-        x0 = system.static_state(float(np.mean(stiffness(grid))))
+        x0 = _mean_static_state(system, stiffness, stiffness.period)
     times = np.arange(samples) / sample_rate
+    solution = _solve_ivp(
+        rhs, jac if jacobian else None, x0, times, settling_time, rtol, atol, method
+    )
+    return Record(times, solution.y.T)
+
+
+def _mean_static_state(system: LinearSystem, stiffness, period: float) -> FloatArray:
+    """Static equilibrium under the mean of k_t over one period (sampled)."""
+    grid = np.linspace(0.0, period, 4096, endpoint=False)
+    return system.static_state(float(np.mean(stiffness(grid))))
+
+
+def _solve_ivp(rhs, jac, x0, times, settling_time, rtol, atol, method):
+    """Scipy's solve_ivp from -settling_time through ``times``, failing loudly."""
+    from scipy.integrate import solve_ivp  # noqa: PLC0415 (not needed on the default path)
+
     solution = solve_ivp(
         rhs,
         (-settling_time, times[-1]),
@@ -456,11 +470,11 @@ def simulate_ivp(
         t_eval=times,
         rtol=rtol,
         atol=atol,
-        jac=jac if jacobian else None,
+        jac=jac,
     )
     if not solution.success:
         raise RuntimeError(f"solve_ivp failed: {solution.message}")
-    return Record(times, solution.y.T)
+    return solution
 
 
 def _fast_scalar_stiffness(stiffness, period: float, samples: int = 1 << 16):
@@ -508,8 +522,6 @@ def simulate_absolute_ivp(
     Returns the record in the elastic coordinates of :func:`linear_system` (so that
     :meth:`LinearSystem.displacements` gives y1, y2 and the elastic angles) and that system.
     """
-    from scipy.integrate import solve_ivp  # noqa: PLC0415 (not needed on the default path)
-
     mass = model.mass_matrix
     inv_m = np.linalg.inv(mass)
     mesh = np.outer(model.mesh_force_direction, model.deflection_vector)
@@ -534,23 +546,13 @@ def simulate_absolute_ivp(
         return base @ x + k_at(t) * (per_k @ x) + load
 
     reduced = linear_system(model)
-    grid = np.linspace(0.0, 1 / shaft_frequency, 4096, endpoint=False)
-    z0 = reduced.static_state(float(np.mean(stiffness(grid))))
+    z0 = _mean_static_state(reduced, stiffness, 1 / shaft_frequency)
     rigid = model.rigid_mode
     x0 = np.concatenate([reduced.displacements(z0), 2 * np.pi * shaft_frequency * rigid])
     times = np.arange(samples) / sample_rate
-    solution = solve_ivp(
-        rhs,
-        (-settling_time, times[-1]),
-        x0,
-        method=method,
-        t_eval=times,
-        rtol=rtol,
-        atol=atol,
-        jac=lambda t, _x: matrix(t),
+    solution = _solve_ivp(
+        rhs, lambda t, _x: matrix(t), x0, times, settling_time, rtol, atol, method
     )
-    if not solution.success:
-        raise RuntimeError(f"solve_ivp failed: {solution.message}")
     q, v = solution.y[:6].T, solution.y[6:].T
     # Back to elastic coordinates: remove the rigid-body part (mass-orthogonal projection).
     weight = rigid @ mass / (rigid @ mass @ rigid)
