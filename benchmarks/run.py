@@ -18,8 +18,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -32,6 +30,9 @@ from gearcrack.dynamics import PeriodicStiffness, linear_system, simulate, simul
 from gearcrack.stiffness import mesh_stiffness
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+from regression import copy_working_tree, run_snakemake  # noqa: E402 (shared with the tests)
+
 RTOL, ATOL = 1e-7, 1e-13
 SETTLING = 0.05  # s: the slowest decaying mode of interest has a 2.7 ms time constant
 
@@ -48,38 +49,16 @@ def timed(function, repeat=1):
 
 def _snakemake(workdir: Path, *args: str) -> float:
     """Wall time of one snakemake run in ``workdir`` [s]."""
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
     start = time.perf_counter()
-    subprocess.run(
-        [str(Path(sys.executable).parent / "snakemake"), *args],
-        cwd=workdir,
-        env=env,
-        check=True,
-        capture_output=True,
-    )
+    run_snakemake(workdir, *args).check_returncode()
     return time.perf_counter() - start
 
 
 def workflow_timings() -> dict[str, float]:
     """Cold study, no-op rerun and one edited figure, in a temporary copy of the tree."""
-    listed = subprocess.run(
-        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp)
-        for name in listed:
-            source, target = ROOT / name, copy / name
-            if not (source.is_file() or source.is_symlink()):
-                continue
-            target.parent.mkdir(parents=True, exist_ok=True)
-            if source.is_symlink():
-                target.symlink_to(os.readlink(source))
-            else:
-                shutil.copy2(source, target)
+        copy_working_tree(ROOT, copy)
         cold = _snakemake(copy, "-j2")
         noop = _snakemake(copy, "-j2")
         with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:

@@ -9,7 +9,10 @@ indicators by 1e-3 relative; the stiffness quadrature is converged to 1e-5 relat
 
 from __future__ import annotations
 
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +22,44 @@ REFERENCE = Path(__file__).resolve().parent / "reference"
 STUDY = "thesis"
 SIGNAL_LEVELS = (0.0, 28.0, 53.0, 79.0)  # percent, nearest simulated levels (Figures 4.7-4.10)
 FIGURE_RMS_TOLERANCE = 1.0  # matplotlib.testing.compare RMS, 0-255 grey levels
+
+
+def copy_working_tree(root: Path, target: Path, skip: tuple[str, ...] = ()) -> None:
+    """Copy the files git tracks or would track (not ignored) from ``root`` into ``target``.
+
+    Symbolic links stay links (the top-level ``profiles`` link to workflow/profiles); paths
+    starting with one of ``skip`` are left out.
+    """
+    listed = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in listed:
+        source, destination = Path(root) / name, Path(target) / name
+        if name.startswith(skip) or not (source.is_file() or source.is_symlink()):
+            continue
+        destination.parent.mkdir(parents=True, exist_ok=True)
+        if source.is_symlink():
+            destination.symlink_to(os.readlink(source))
+        else:
+            shutil.copy2(source, destination)
+
+
+def run_snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    """Run this environment's snakemake in ``workdir`` with its bin directory first on PATH."""
+    bin_dir = Path(sys.executable).parent
+    env = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}"}
+    return subprocess.run(
+        [str(bin_dir / "snakemake"), *args],
+        cwd=workdir,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
 
 
 def extract(results: Path, study: str = STUDY) -> xr.Dataset:

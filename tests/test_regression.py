@@ -9,11 +9,9 @@ wherever the tests run.  When a change is meant to alter results, `make referenc
 
 import copy
 import csv
-import os
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -23,22 +21,18 @@ import yaml
 from gearcrack import config
 
 from .conftest import ROOT
-from .regression import REFERENCE, STUDY, compare_data, compare_figures, extract
+from .regression import (
+    REFERENCE,
+    STUDY,
+    compare_data,
+    compare_figures,
+    copy_working_tree,
+    extract,
+    run_snakemake,
+)
 
 pytestmark = [pytest.mark.slow, pytest.mark.workflow]
 OUTPUT = ROOT / "tests" / "_output"
-
-
-def _snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    return subprocess.run(
-        [str(Path(sys.executable).parent / "snakemake"), *args],
-        cwd=workdir,
-        env=env,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
 
 
 def _planned_jobs(result: subprocess.CompletedProcess) -> dict[str, int]:
@@ -54,24 +48,9 @@ def _planned_jobs(result: subprocess.CompletedProcess) -> dict[str, int]:
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory) -> Path:
     """A copy of the working tree with the default study regenerated from scratch."""
-    listed = subprocess.run(
-        ["git", "ls-files", "--cached", "--others", "--exclude-standard"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
     copy_root = tmp_path_factory.mktemp("study")
-    for name in listed:
-        source, target = ROOT / name, copy_root / name
-        if name.startswith("tests/reference/") or not (source.is_file() or source.is_symlink()):
-            continue
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if source.is_symlink():  # the top-level `profiles` link to workflow/profiles
-            target.symlink_to(os.readlink(source))
-        else:
-            shutil.copy2(source, target)
-    result = _snakemake(copy_root, "-j2")
+    copy_working_tree(ROOT, copy_root, skip=("tests/reference/",))
+    result = run_snakemake(copy_root, "-j2")
     assert result.returncode == 0, result.stderr[-4000:]
     return copy_root
 
@@ -103,7 +82,7 @@ def test_validation_table_is_complete(workdir):
 
 
 def test_second_run_does_nothing(workdir):
-    result = _snakemake(workdir, "-n")
+    result = run_snakemake(workdir, "-n")
     assert result.returncode == 0
     assert "Nothing to be done" in result.stdout + result.stderr
 
@@ -112,12 +91,12 @@ def test_editing_one_figure_reruns_that_figure_alone(workdir):
     # An edit, not a touch: Snakemake 9 compares checksums of small inputs.
     with open(workdir / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
         code.write("# edited\n")
-    result = _snakemake(workdir, "-n")
+    result = run_snakemake(workdir, "-n")
     # The figure of each study, and the two study reports that embed it.
     assert _planned_jobs(result) == {"figure": 2, "report": 2, "all": 1}
     figures = set(re.findall(r"Figure (fig_\w+) of study (\w+)", result.stdout))
     assert figures == {("fig_3_2", STUDY), ("fig_3_2", "thesis_ode15s")}
-    assert _snakemake(workdir, "-j2").returncode == 0
+    assert run_snakemake(workdir, "-j2").returncode == 0
 
 
 def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
@@ -126,7 +105,7 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     cfg["study_settings"][STUDY]["dynamics"]["steps_per_sample"] = 80
     edited = workdir / "edited.yaml"
     edited.write_text(yaml.safe_dump(cfg))
-    jobs = _planned_jobs(_snakemake(workdir, "-n", "--configfile", str(edited)))
+    jobs = _planned_jobs(run_snakemake(workdir, "-n", "--configfile", str(edited)))
     assert "stiffness" not in jobs
     assert jobs["simulate"] == 6 and jobs["gather_signals"] == 1
     assert jobs["indicators"] == 1 and jobs["validation"] == 1
@@ -136,7 +115,7 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
 
 def test_rerun_gives_identical_numbers(workdir):
     before = xr.load_dataset(workdir / "results" / STUDY / "signals.nc", engine="netcdf4")
-    result = _snakemake(workdir, "-j2", "-R", "simulate", "--config", f"studies=[{STUDY}]")
+    result = run_snakemake(workdir, "-j2", "-R", "simulate", "--config", f"studies=[{STUDY}]")
     assert result.returncode == 0, result.stderr[-2000:]
     after = xr.load_dataset(workdir / "results" / STUDY / "signals.nc", engine="netcdf4")
     xr.testing.assert_identical(before, after)
@@ -153,7 +132,7 @@ def test_comparison_reports_a_perturbed_parameter(workdir):
     perturbed = workdir / "perturbed.yaml"
     perturbed.write_text(yaml.safe_dump(cfg))
     target = f"results/{STUDY}/figures/fig_3_2.png"
-    result = _snakemake(workdir, target, "-j2", "--configfile", str(perturbed))
+    result = run_snakemake(workdir, target, "-j2", "--configfile", str(perturbed))
     assert result.returncode == 0, result.stderr[-2000:]
     reference = xr.load_dataset(REFERENCE / f"{STUDY}_extract.nc", engine="netcdf4")
     stiffness = xr.load_dataset(workdir / "results" / STUDY / "stiffness.nc", engine="netcdf4")
@@ -187,7 +166,7 @@ def test_failing_study_destroys_nothing(workdir):
     cfg["studies"] = [STUDY, "broken"]
     bad = workdir / "broken.yaml"
     bad.write_text(yaml.safe_dump(cfg))
-    result = _snakemake(workdir, "-j2", "--configfile", str(bad))
+    result = run_snakemake(workdir, "-j2", "--configfile", str(bad))
     assert result.returncode != 0
     assert "study_settings.broken.record.duration_s" in result.stderr
     after = {p: p.stat().st_mtime_ns for p in (workdir / "results").rglob("*") if p.is_file()}
@@ -196,7 +175,7 @@ def test_failing_study_destroys_nothing(workdir):
 
 def test_example_gearbox_end_to_end(workdir):
     """The second shipped gearbox, on its coarse grid: every stage, figure and report."""
-    result = _snakemake(workdir, "-j2", "--config", "studies=[example_metric]")
+    result = run_snakemake(workdir, "-j2", "--config", "studies=[example_metric]")
     assert result.returncode == 0, result.stderr[-3000:]
     base = workdir / "results" / "example_metric"
     figures = {p.name for p in (base / "figures").glob("fig_*.png")}
