@@ -51,7 +51,8 @@ study_settings:
       # periodic: the steady state directly (no transient); settle: integrate from the static
       # equilibrium through settling_time_s; bdf: scipy's BDF with the analytic Jacobian and
       # rtol/atol (slow; for comparisons); bdf_absolute: all 12 states in absolute
-      # coordinates, as a direct implementation of eqs 4.1-4.6 would (see thesis_ode15s).
+      # coordinates, as a direct implementation of eqs 4.1-4.6 would (see thesis_ode15s),
+      # scipy's BDF algorithm batched over a job's levels (gearcrack.bdf).
       method: periodic
       steps_per_sample: 64  # exponential-midpoint steps per output sample (converged 5e-4)
       levels_per_job: 12  # crack levels per simulation job: 6 jobs for the 72 levels
@@ -121,6 +122,9 @@ study_settings:
       rtol: 1.0e-3  # ode15s default RelTol
       atol: 1.0e-6  # ode15s default AbsTol
       settling_time_s: 0
+      # bdf_absolute solves a job's levels together (one BDF state per level), so its cost
+      # per job grows slowly with their number: two jobs, one per core.
+      levels_per_job: 36
     record: *thesis_record
     analysis: *thesis_analysis
     noise: *thesis_noise

@@ -454,8 +454,11 @@ def simulate_ivp(
 
 def _mean_static_state(system: LinearSystem, stiffness, period: float) -> FloatArray:
     """Static equilibrium under the mean of k_t over one period (sampled)."""
-    grid = np.linspace(0.0, period, 4096, endpoint=False)
-    return system.static_state(float(np.mean(stiffness(grid))))
+    if hasattr(stiffness, "grid_values"):  # a trigonometric series: exact values by one FFT
+        values = stiffness.grid_values(4096)[:-1]
+    else:
+        values = stiffness(np.linspace(0.0, period, 4096, endpoint=False))
+    return system.static_state(float(np.mean(values)))
 
 
 def _solve_ivp(rhs, jac, x0, times, settling_time, rtol, atol, method):
@@ -477,17 +480,68 @@ def _solve_ivp(rhs, jac, x0, times, settling_time, rtol, atol, method):
     return solution
 
 
-def _fast_scalar_stiffness(stiffness, period: float, samples: int = 1 << 16):
-    """k_t(t) for one scalar t at a time, cheaply: a solver calls it tens of thousands of times.
+@dataclass(frozen=True)
+class AbsoluteSystem:
+    """Eqs 4.1-4.7 as 12 first-order states in absolute coordinates: ``x' = (A0 + k A1) x + g``.
 
-    Tabulates one period on ``samples`` points (2^16: 0.5 microsecond spacing at 30 Hz, far
-    finer than the 22.8 kHz highest mesh harmonic) and interpolates linearly.
+    ``x = (q, q')`` with the angles growing with the rotation; built by
+    :func:`absolute_system`.
+    """
+
+    a0: FloatArray
+    a1: FloatArray
+    forcing: FloatArray
+    mass: FloatArray
+    rigid: FloatArray
+    reduced: LinearSystem
+
+    def initial_state(self, stiffness, shaft_frequency: float) -> FloatArray:
+        """Static equilibrium under the mean k_t, turning at the nominal speed."""
+        z0 = _mean_static_state(self.reduced, stiffness, 1 / shaft_frequency)
+        rotation = 2 * np.pi * shaft_frequency * self.rigid
+        return np.concatenate([self.reduced.displacements(z0), rotation])
+
+    def elastic(self, states: FloatArray) -> FloatArray:
+        """States (..., 12) -> the elastic states of :attr:`reduced` (mass-orthogonal part)."""
+        q, v = states[..., :6], states[..., 6:]
+        weight = self.rigid @ self.mass / (self.rigid @ self.mass @ self.rigid)
+        q_elastic = q - (q @ weight)[..., None] * self.rigid
+        v_elastic = v - (v @ weight)[..., None] * self.rigid
+        basis = self.reduced.basis
+        return np.concatenate([q_elastic @ basis, v_elastic @ basis], axis=-1)
+
+
+def absolute_system(model: GearboxModel) -> AbsoluteSystem:
+    """The thesis's equations of motion as a direct implementation would integrate them."""
+    mass = model.mass_matrix
+    inv_m = np.linalg.inv(mass)
+    mesh = np.outer(model.mesh_force_direction, model.deflection_vector)
+    stiff1 = inv_m @ mesh
+    a0 = np.zeros((12, 12))
+    a0[:6, 6:] = np.eye(6)
+    a0[6:, :6] = -inv_m @ model.support_stiffness
+    a0[6:, 6:] = -inv_m @ model.support_damping
+    a1 = np.zeros((12, 12))
+    a1[6:, :6] = -stiff1
+    a1[6:, 6:] = -model.mesh_damping_factor * stiff1
+    forcing = np.concatenate([np.zeros(6), inv_m @ model.external_load])
+    return AbsoluteSystem(a0, a1, forcing, mass, model.rigid_mode, linear_system(model))
+
+
+def _stiffness_table(stiffness, period: float, samples: int = 1 << 16) -> FloatArray:
+    """k_t on ``samples + 1`` points of one period, for a solver to interpolate linearly.
+
+    2^16 points: 0.5 microsecond spacing at 30 Hz, far finer than the 22.8 kHz highest mesh
+    harmonic.
     """
     if hasattr(stiffness, "grid_values"):
-        table = stiffness.grid_values(samples)
-    else:
-        table = np.asarray(stiffness(np.arange(samples + 1) * period / samples), dtype=float)
-    values = table.tolist()
+        return stiffness.grid_values(samples)
+    return np.asarray(stiffness(np.arange(samples + 1) * period / samples), dtype=float)
+
+
+def _fast_scalar_stiffness(stiffness, period: float, samples: int = 1 << 16):
+    """k_t(t) for one scalar t at a time, cheaply: a solver calls it tens of thousands of times."""
+    values = _stiffness_table(stiffness, period, samples).tolist()
     spacing = period / samples
 
     def k_at(t: float) -> float:
@@ -517,46 +571,66 @@ def simulate_absolute_ivp(
     implementation of eqs 4.1-4.6, and the printed torques decelerate the drive.  With
     ode15s-like tolerances (rtol 1e-3, atol 1e-6) the solver's error is far larger than the
     vibration (NOTES item 15); this exists so the validation can show which thesis numbers
-    that explains.  Starts from the static equilibrium turning at the nominal speed.
+    that explains.  Starts from the static equilibrium turning at the nominal speed.  The
+    workflow runs the same algorithm batched over crack levels (:func:`simulate_absolute_bdf`);
+    this scipy path is its reference.
 
     Returns the record in the elastic coordinates of :func:`linear_system` (so that
     :meth:`LinearSystem.displacements` gives y1, y2 and the elastic angles) and that system.
     """
-    mass = model.mass_matrix
-    inv_m = np.linalg.inv(mass)
-    mesh = np.outer(model.mesh_force_direction, model.deflection_vector)
-    stiff0, damp0 = inv_m @ model.support_stiffness, inv_m @ model.support_damping
-    stiff1 = inv_m @ mesh
-    force = inv_m @ model.external_load
-
-    base = np.zeros((12, 12))
-    base[:6, 6:] = np.eye(6)
-    base[6:, :6] = -stiff0
-    base[6:, 6:] = -damp0
-    per_k = np.zeros((12, 12))
-    per_k[6:, :6] = -stiff1
-    per_k[6:, 6:] = -model.mesh_damping_factor * stiff1
-    load = np.concatenate([np.zeros(6), force])
+    absolute = absolute_system(model)
+    a0, a1, forcing = absolute.a0, absolute.a1, absolute.forcing
     k_at = _fast_scalar_stiffness(stiffness, 1 / shaft_frequency)
 
-    def matrix(t):
-        return base + k_at(t) * per_k
-
     def rhs(t, x):
-        return base @ x + k_at(t) * (per_k @ x) + load
+        return a0 @ x + k_at(t) * (a1 @ x) + forcing
 
-    reduced = linear_system(model)
-    z0 = _mean_static_state(reduced, stiffness, 1 / shaft_frequency)
-    rigid = model.rigid_mode
-    x0 = np.concatenate([reduced.displacements(z0), 2 * np.pi * shaft_frequency * rigid])
     times = np.arange(samples) / sample_rate
     solution = _solve_ivp(
-        rhs, lambda t, _x: matrix(t), x0, times, settling_time, rtol, atol, method
+        rhs,
+        lambda t, _x: a0 + k_at(t) * a1,
+        absolute.initial_state(stiffness, shaft_frequency),
+        times,
+        settling_time,
+        rtol,
+        atol,
+        method,
     )
-    q, v = solution.y[:6].T, solution.y[6:].T
-    # Back to elastic coordinates: remove the rigid-body part (mass-orthogonal projection).
-    weight = rigid @ mass / (rigid @ mass @ rigid)
-    q_elastic = q - np.outer(q @ weight, rigid)
-    v_elastic = v - np.outer(v @ weight, rigid)
-    z = np.hstack([q_elastic @ reduced.basis, v_elastic @ reduced.basis])
-    return Record(times, z), reduced
+    return Record(times, absolute.elastic(solution.y.T)), absolute.reduced
+
+
+def simulate_absolute_bdf(
+    model: GearboxModel,
+    stiffnesses: list[StiffnessFunction],
+    *,
+    sample_rate: float,
+    samples: int,
+    shaft_frequency: float,
+    rtol: float,
+    atol: float,
+    settling_time: float = 0.0,
+) -> tuple[list[Record], LinearSystem]:
+    """:func:`simulate_absolute_ivp` for several k_t(t) at once (one per crack level).
+
+    The same BDF algorithm as scipy's (:mod:`gearcrack.bdf`), each level with its own step
+    control, batched so that the per-step Python cost is shared by the levels.
+    """
+    from gearcrack.bdf import TabulatedStiffness, solve_batched_bdf  # noqa: PLC0415
+
+    absolute = absolute_system(model)
+    period = 1 / shaft_frequency
+    table = np.stack([_stiffness_table(k, period) for k in stiffnesses])
+    x0 = np.stack([absolute.initial_state(k, shaft_frequency) for k in stiffnesses])
+    times = np.arange(samples) / sample_rate
+    states = solve_batched_bdf(
+        absolute.a0,
+        absolute.a1,
+        absolute.forcing,
+        TabulatedStiffness(table, period),
+        x0,
+        -settling_time,
+        times,
+        rtol=rtol,
+        atol=atol,
+    )
+    return [Record(times, absolute.elastic(level)) for level in states], absolute.reduced

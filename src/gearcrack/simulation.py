@@ -18,7 +18,7 @@ from gearcrack.dynamics import (
     PeriodicStiffness,
     linear_system,
     simulate,
-    simulate_absolute_ivp,
+    simulate_absolute_bdf,
     simulate_ivp,
 )
 
@@ -121,26 +121,59 @@ def simulate_level(
     record: dict[str, Any],
 ) -> xr.Dataset:
     """Simulate one crack level and return its signals (the ``signals/{crack}.nc`` contract)."""
-    mesh_frequency = n_pinion * shaft_frequency
-    series, fit_data = fit_stiffness(
+    (signals,) = simulate_levels(
+        model,
         theta,
-        stiffness,
-        healthy=healthy,
-        mesh_frequency=mesh_frequency,
+        [stiffness],
+        healthy=[healthy],
+        n_pinion=n_pinion,
         shaft_frequency=shaft_frequency,
-        settings=fourier_settings,
+        dynamics=dynamics,
+        fourier_settings=fourier_settings,
+        record=record,
     )
-    if dynamics["stiffness_model"] == "fourier":
-        k_of_t = fourier.TrigSeries.from_series(series, shaft_frequency)
-    else:
-        k_of_t = PeriodicStiffness(theta, stiffness, shaft_frequency)
-    system = linear_system(model)
+    return signals
+
+
+def simulate_levels(
+    model: GearboxModel,
+    theta: np.ndarray,
+    stiffnesses: list[np.ndarray],
+    *,
+    healthy: list[bool],
+    n_pinion: int,
+    shaft_frequency: float,
+    dynamics: dict[str, Any],
+    fourier_settings: dict[str, Any],
+    record: dict[str, Any],
+) -> list[xr.Dataset]:
+    """:func:`simulate_level` for several crack levels of one gearbox (a workflow chunk).
+
+    The levels are independent; ``method: bdf_absolute`` solves them together
+    (:func:`gearcrack.dynamics.simulate_absolute_bdf`), the other methods one by one.
+    """
+    mesh_frequency = n_pinion * shaft_frequency
+    models, fits = [], []
+    for stiffness, is_healthy in zip(stiffnesses, healthy, strict=True):
+        series, fit_data = fit_stiffness(
+            theta,
+            stiffness,
+            healthy=is_healthy,
+            mesh_frequency=mesh_frequency,
+            shaft_frequency=shaft_frequency,
+            settings=fourier_settings,
+        )
+        if dynamics["stiffness_model"] == "fourier":
+            models.append(fourier.TrigSeries.from_series(series, shaft_frequency))
+        else:
+            models.append(PeriodicStiffness(theta, stiffness, shaft_frequency))
+        fits.append(fit_data)
     sample_rate = record["sample_rate_hz"]
     samples = round(record["duration_s"] * sample_rate)
     if dynamics["method"] == "bdf_absolute":
-        result, system = simulate_absolute_ivp(
+        results, system = simulate_absolute_bdf(
             model,
-            k_of_t,
+            models,
             sample_rate=sample_rate,
             samples=samples,
             shaft_frequency=shaft_frequency,
@@ -148,8 +181,30 @@ def simulate_level(
             atol=dynamics["atol"],
             settling_time=dynamics["settling_time_s"],
         )
-    elif dynamics["method"] == "bdf":
-        result = simulate_ivp(
+    else:
+        system = linear_system(model)
+        results = [_solve(system, k_of_t, sample_rate, samples, dynamics) for k_of_t in models]
+    attrs = {
+        "rigid_acceleration": model.rigid_acceleration,
+        "effective_load_torque": model.effective_load_torque,
+        "mesh_frequency": mesh_frequency,
+        "shaft_frequency": shaft_frequency,
+        "sample_rate": sample_rate,
+        "stiffness_model": dynamics["stiffness_model"],
+        "mesh_force_sign": model.mesh_force_sign,
+        "torque": model.torque,
+        "method": dynamics["method"],
+    }
+    return [
+        _signals(model, system, result, k_of_t, attrs).merge(fit_data, combine_attrs="no_conflicts")
+        for result, k_of_t, fit_data in zip(results, models, fits, strict=True)
+    ]
+
+
+def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: dict[str, Any]):
+    """One level's response by the periodic-state integrator or by scipy's BDF."""
+    if dynamics["method"] == "bdf":
+        return simulate_ivp(
             system,
             k_of_t,
             sample_rate=sample_rate,
@@ -158,16 +213,19 @@ def simulate_level(
             rtol=dynamics["rtol"],
             atol=dynamics["atol"],
         )
-    else:
-        result = simulate(
-            system,
-            k_of_t,
-            sample_rate=sample_rate,
-            samples=samples,
-            steps_per_sample=dynamics["steps_per_sample"],
-            method=dynamics["method"],
-            settling_time=dynamics["settling_time_s"],
-        )
+    return simulate(
+        system,
+        k_of_t,
+        sample_rate=sample_rate,
+        samples=samples,
+        steps_per_sample=dynamics["steps_per_sample"],
+        method=dynamics["method"],
+        settling_time=dynamics["settling_time_s"],
+    )
+
+
+def _signals(model: GearboxModel, system, result, k_of_t, attrs: dict[str, Any]) -> xr.Dataset:
+    """The recorded signals of one level: displacements, velocities, mesh quantities."""
     q = system.displacements(result.states)
     v = system.velocities(result.states)
     data = {}
@@ -193,19 +251,8 @@ def simulate_level(
         k_t * (deflection + model.mesh_damping_factor * velocity_deflection),
         {"units": "N", "long_name": "mesh force F_k + F_c"},
     )
-    signals = xr.Dataset(
+    return xr.Dataset(
         data,
         coords={"time": ("time", result.time, {"units": "s", "long_name": "time"})},
-        attrs={
-            "rigid_acceleration": model.rigid_acceleration,
-            "effective_load_torque": model.effective_load_torque,
-            "mesh_frequency": mesh_frequency,
-            "shaft_frequency": shaft_frequency,
-            "sample_rate": sample_rate,
-            "stiffness_model": dynamics["stiffness_model"],
-            "mesh_force_sign": model.mesh_force_sign,
-            "torque": model.torque,
-            "method": dynamics["method"],
-        },
+        attrs=attrs,
     )
-    return signals.merge(fit_data, combine_attrs="no_conflicts")

@@ -1,0 +1,137 @@
+"""The batched BDF solver (gearcrack.bdf) against scipy's BDF, closed forms and itself."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from gearcrack import config, dynamics, fourier
+from gearcrack.bdf import TabulatedStiffness, solve_batched_bdf
+from gearcrack.simulation import fit_stiffness
+from gearcrack.stiffness import mesh_stiffness
+
+from .conftest import ROOT
+
+PERIOD = 0.01
+T_EVAL = np.linspace(0.0, 0.05, 501)
+# A damped oscillator x'' + 5 x' + k(t) x = 100 with a periodically varying stiffness.
+A0 = np.array([[0.0, 1.0], [0.0, -5.0]])
+A1 = np.array([[0.0, 0.0], [-1.0, 0.0]])
+FORCING = np.array([0.0, 100.0])
+
+
+def _oscillator_tables(members: int) -> TabulatedStiffness:
+    t = np.arange(4097) * PERIOD / 4096
+    rows = [
+        1e4 * (1 + 0.3 * np.sin(2 * np.pi * t / PERIOD) + 0.1 * j * np.cos(4 * np.pi * t / PERIOD))
+        for j in range(members)
+    ]
+    return TabulatedStiffness(np.stack(rows), PERIOD)
+
+
+def _scipy(stiffness, member, x0, rtol, atol):
+    def k_at(t):
+        return stiffness(np.array([t]), np.array([member]))[0]
+
+    solution = solve_ivp(
+        lambda t, x: A0 @ x + k_at(t) * (A1 @ x) + FORCING,
+        (T_EVAL[0], T_EVAL[-1]),
+        x0,
+        method="BDF",
+        t_eval=T_EVAL,
+        rtol=rtol,
+        atol=atol,
+        jac=lambda t, _x: A0 + k_at(t) * A1,
+    )
+    assert solution.success
+    return solution.y.T
+
+
+@pytest.mark.parametrize(("rtol", "atol"), [(1e-3, 1e-6), (1e-4, 1e-7)])
+def test_batched_solver_reproduces_scipys_bdf(rtol, atol):
+    # Same algorithm, same decisions: the results agree to rounding, member by member.  (At
+    # tighter tolerances some of these members' step decisions flip with rounding: scipy's
+    # own result then moves by 1e-6 when x0 changes by 1e-15.)
+    stiffness = _oscillator_tables(3)
+    x0 = np.array([[0.01, 0.0], [0.0, 1.0], [0.02, -1.0]])
+    ours = solve_batched_bdf(A0, A1, FORCING, stiffness, x0, 0.0, T_EVAL, rtol=rtol, atol=atol)
+    for member in range(3):
+        theirs = _scipy(stiffness, member, x0[member], rtol, atol)
+        assert np.max(np.abs(ours[member] - theirs)) < 1e-11 * np.max(np.abs(theirs))
+
+
+def test_members_do_not_influence_each_other():
+    stiffness = _oscillator_tables(3)
+    x0 = np.array([[0.01, 0.0], [0.0, 1.0], [0.02, -1.0]])
+    together = solve_batched_bdf(A0, A1, FORCING, stiffness, x0, 0.0, T_EVAL, rtol=1e-4, atol=1e-7)
+    for member in range(3):
+        alone = TabulatedStiffness(stiffness.table[member : member + 1], PERIOD)
+        single = solve_batched_bdf(
+            A0, A1, FORCING, alone, x0[member : member + 1], 0.0, T_EVAL, rtol=1e-4, atol=1e-7
+        )
+        np.testing.assert_allclose(together[member], single[0], rtol=0, atol=1e-12)
+
+
+def test_constant_coefficients_converge_to_the_closed_form():
+    # x' = -lambda x + g with lambda = 200 1/s: x(t) = g/lambda + (x0 - g/lambda) exp(-lambda t).
+    rate, forcing = 200.0, 3.0
+    stiffness = TabulatedStiffness(np.full((1, 3), rate), PERIOD)
+    t_eval = np.linspace(0.0, 0.03, 61)
+    exact = forcing / rate + (1.0 - forcing / rate) * np.exp(-rate * t_eval)
+    errors = []
+    for rtol in (1e-3, 1e-5, 1e-7):
+        x = solve_batched_bdf(
+            np.zeros((1, 1)),
+            -np.ones((1, 1)),
+            np.array([forcing]),
+            stiffness,
+            np.array([[1.0]]),
+            0.0,
+            t_eval,
+            rtol=rtol,
+            atol=rtol * 1e-3,
+        )[0, :, 0]
+        errors.append(np.max(np.abs(x - exact)))
+    assert errors[0] < 1e-2 and errors[2] < 1e-5
+    assert errors[0] > errors[1] > errors[2]  # tighter tolerance, smaller error
+
+
+def test_output_starts_at_the_initial_state():
+    stiffness = _oscillator_tables(2)
+    x0 = np.array([[0.01, 0.0], [0.0, 1.0]])
+    out = solve_batched_bdf(A0, A1, FORCING, stiffness, x0, 0.0, T_EVAL, rtol=1e-3, atol=1e-6)
+    np.testing.assert_allclose(out[:, 0], x0, rtol=0, atol=1e-15)
+
+
+def test_gearbox_at_ode15s_tolerances_matches_scipy_statistically():
+    # At rtol 1e-3 the solution's error exceeds the vibration and flips with rounding, so the
+    # batched and scipy solves of the thesis gearbox are compared by their statistics.
+    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
+    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis_ode15s"]
+    settings = study.settings
+    f1 = config.shaft_frequency(study.gearbox)
+    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    theta, k = mesh_stiffness(
+        study.pair, [study.levels[0].crack], samples_per_mesh=200, cracked_tooth=0
+    )
+    series, _ = fit_stiffness(
+        theta,
+        k[0],
+        healthy=True,
+        mesh_frequency=study.pair.n_pinion * f1,
+        shaft_frequency=f1,
+        settings=settings["fourier"],
+    )
+    k_of_t = fourier.TrigSeries.from_series(series, f1)
+    common = dict(sample_rate=10_000.0, samples=1000, shaft_frequency=f1, rtol=1e-3, atol=1e-6)
+    reference, system = dynamics.simulate_absolute_ivp(model, k_of_t, **common)
+    (batched,), _ = dynamics.simulate_absolute_bdf(model, [k_of_t], **common)
+    y_ref = system.displacements(reference.states)[:, 0]
+    y_ours = system.displacements(batched.states)[:, 0]
+
+    def kurtosis(y):
+        y = y - y.mean()
+        return np.mean(y**4) / np.mean(y**2) ** 2
+
+    assert abs(y_ours.mean() / y_ref.mean() - 1) < 1e-6
+    assert abs(y_ours.std() / y_ref.std() - 1) < 0.01
+    assert abs(kurtosis(y_ours) - kurtosis(y_ref)) < 0.05
