@@ -32,8 +32,9 @@ lint: $(STAMP)
 	$(VENV_PATH) $(BIN)/snakefmt --check Snakefile workflow/
 	$(VENV_PATH) $(BIN)/snakemake --lint
 
+# Single-threaded BLAS, as Snakemake gives every threads=1 job.
 bench: $(STAMP)
-	$(VENV_PATH) $(BIN)/python benchmarks/run.py
+	$(VENV_PATH) OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python benchmarks/run.py
 
 references: $(STAMP)
 	$(VENV_PATH) $(BIN)/python tests/regen_references.py

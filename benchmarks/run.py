@@ -7,8 +7,11 @@ Measures, side by side in one run on this machine:
   (finite differences, the naive baseline), at tolerances that make the baseline agree with
   ours to 0.1 % of the vibration's RMS; the baseline integrates from the static equilibrium
   through a settling time.
+* the thesis_ode15s solve of one level by scipy's BDF against the batched solver of
+  :mod:`gearcrack.bdf` (per level of a 36-level batch);
 * the whole default study cold (``snakemake -j2`` from an empty results/ in a temporary copy
-  of the working tree), a no-op rerun, and the rerun after editing one figure's code;
+  of the working tree) with the summed job time per rule (the rules' ``benchmark:`` files),
+  a no-op rerun, and the rerun after editing one figure's code;
 * the scaling table of ``benchmarks/scaling.py`` (10, 100, 1000 levels; 0.1 s and 1 s).
 Writes ``results/benchmarks.json`` and prints a table.
 """
@@ -26,7 +29,16 @@ from pathlib import Path
 import numpy as np
 
 from gearcrack import config
-from gearcrack.dynamics import PeriodicStiffness, linear_system, simulate, simulate_ivp
+from gearcrack.dynamics import (
+    PeriodicStiffness,
+    linear_system,
+    simulate,
+    simulate_absolute_bdf,
+    simulate_absolute_ivp,
+    simulate_ivp,
+)
+from gearcrack.fourier import TrigSeries
+from gearcrack.simulation import fit_stiffness
 from gearcrack.stiffness import mesh_stiffness
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -60,11 +72,77 @@ def workflow_timings() -> dict[str, float]:
         copy = Path(tmp)
         copy_working_tree(ROOT, copy)
         cold = _snakemake(copy, "-j2")
+        per_rule = rule_totals(copy / "results")
         noop = _snakemake(copy, "-j2")
         with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
             code.write("# edited\n")
         edited = _snakemake(copy, "-j2")
-    return {"study_cold_s": cold, "study_noop_s": noop, "edit_one_figure_s": edited}
+    return {
+        "study_cold_s": cold,
+        "study_noop_s": noop,
+        "edit_one_figure_s": edited,
+        "study_cold_by_rule": per_rule,
+    }
+
+
+def rule_totals(results: Path) -> dict[str, dict[str, float]]:
+    """Jobs and summed wall seconds per rule, from the rules' ``benchmark:`` files."""
+    totals: dict[str, dict[str, float]] = {}
+    for tsv in sorted(results.glob("*/benchmarks/**/*.tsv")):
+        parts = tsv.relative_to(results).parts  # study, "benchmarks", rule[, job].tsv
+        rule = parts[2] if len(parts) > 3 else tsv.stem
+        seconds = float(tsv.read_text().splitlines()[1].split("\t")[0])
+        entry = totals.setdefault(rule, {"jobs": 0, "total_s": 0.0})
+        entry["jobs"] += 1
+        entry["total_s"] += seconds
+    return totals
+
+
+def ode15s_emulation(study: config.Study) -> dict[str, float]:
+    """The thesis_ode15s solve of one level by scipy's BDF vs per level of a 36-level batch."""
+    settings = study.settings
+    dynamics = settings["dynamics"]
+    f1 = config.shaft_frequency(study.gearbox)
+    record = settings["record"]
+    fs, samples = record["sample_rate_hz"], round(record["duration_s"] * record["sample_rate_hz"])
+    model = config.gearbox_model(study.gearbox, study.pair, dynamics)
+    cracks = [level.crack for level in study.levels[-36:]]
+    theta, k = mesh_stiffness(
+        study.pair,
+        cracks,
+        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
+        cracked_tooth=settings["crack"]["cracked_tooth"],
+    )
+    series = [
+        TrigSeries.from_series(
+            fit_stiffness(
+                theta,
+                row,
+                healthy=False,
+                mesh_frequency=study.pair.n_pinion * f1,
+                shaft_frequency=f1,
+                settings=settings["fourier"],
+            )[0],
+            f1,
+        )
+        for row in k
+    ]
+    common = dict(
+        sample_rate=fs,
+        samples=samples,
+        shaft_frequency=f1,
+        rtol=dynamics["rtol"],
+        atol=dynamics["atol"],
+        settling_time=dynamics["settling_time_s"],
+    )
+    scipy_s, _ = timed(lambda: simulate_absolute_ivp(model, series[-1], **common))
+    batch_s, _ = timed(lambda: simulate_absolute_bdf(model, series, **common))
+    return {
+        "ode15s_scipy_one_level_s": scipy_s,
+        "ode15s_batched_per_level_s": batch_s / len(series),
+        "ode15s_batched_levels": len(series),
+        "ode15s_ratio": scipy_s / (batch_s / len(series)),
+    }
 
 
 def main() -> int:
@@ -112,6 +190,8 @@ def main() -> int:
         results[f"{name}_s"] = seconds
         results[f"{name}_ratio"] = seconds / ours_time
         results[f"{name}_max_difference_of_rms"] = float(np.max(np.abs(y - y_ours)) / y_ours.std())
+    studies = config.load_studies(workflow_config, ROOT, "workflow/schemas")
+    results |= ode15s_emulation(studies["thesis_ode15s"])
     results |= workflow_timings()
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     import scaling  # noqa: PLC0415 (a sibling script, not a package)
@@ -130,8 +210,13 @@ def main() -> int:
     out.write_text(json.dumps(results, indent=2) + "\n")
     width = max(map(len, results))
     for key, value in results.items():
-        if key != "scaling":
+        if key not in ("scaling", "study_cold_by_rule"):
             print(f"{key:<{width}}  {value}")
+    print("\ncold study by rule: jobs  summed wall [s]")
+    for rule, entry in sorted(
+        results["study_cold_by_rule"].items(), key=lambda r: -r[1]["total_s"]
+    ):
+        print(f"  {rule:<18} {entry['jobs']:>4}  {entry['total_s']:>8.1f}")
     print("\nscaling: levels  record [s]  wall [s]  peak RSS [MiB]  gathered [MiB]")
     for case in results["scaling"]:
         print(

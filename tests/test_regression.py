@@ -107,7 +107,10 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     edited.write_text(yaml.safe_dump(cfg))
     jobs = _planned_jobs(run_snakemake(workdir, "-n", "--configfile", str(edited)))
     assert "stiffness" not in jobs
-    assert jobs["simulate"] == 6 and jobs["gather_signals"] == 1
+    settings = cfg["study_settings"][STUDY]
+    levels = len(config.load_studies(cfg, workdir, "workflow/schemas")[STUDY].levels)
+    chunks = -(-levels // settings["dynamics"]["levels_per_job"])
+    assert chunks > 1 and jobs["simulate"] == chunks and jobs["gather_signals"] == 1
     assert jobs["indicators"] == 1 and jobs["validation"] == 1
     # Figures of chapters 4-5 and the 4 noise figures of this study, not chapter 3's.
     assert jobs["figure"] == 8 + 12 + 4 and jobs["report"] == 1 and jobs["noise"] == 1

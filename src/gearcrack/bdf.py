@@ -88,17 +88,23 @@ def _order_tables():
     return predict, psi, update, block, u_matrix
 
 
+_R_ROWS = np.arange(1, MAX_ORDER + 1)[:, None]
+_R_COLS = np.arange(1, MAX_ORDER + 1)[None, :]
+# compute_R's matrix before the cumulative product is _R_OFFSET - factor * _R_SLOPE.
+_R_OFFSET = np.zeros((MAX_ORDER + 1, MAX_ORDER + 1))
+_R_OFFSET[1:, 1:] = (_R_ROWS - 1) / _R_ROWS
+_R_OFFSET[0] = 1
+_R_SLOPE = np.zeros((MAX_ORDER + 1, MAX_ORDER + 1))
+_R_SLOPE[1:, 1:] = _R_COLS / _R_ROWS
+
+
 def _r_matrix(factor: FloatArray) -> FloatArray:
     """Scipy's ``compute_R(5, factor)`` for each factor; its top-left (o+1)-block is order o's."""
-    i = np.arange(1, MAX_ORDER + 1)[:, None]
-    j = np.arange(1, MAX_ORDER + 1)[None, :]
-    m = np.zeros((factor.size, MAX_ORDER + 1, MAX_ORDER + 1))
-    m[:, 1:, 1:] = (i - 1 - factor[:, None, None] * j) / i
-    m[:, 0] = 1
-    return np.cumprod(m, axis=1)
+    return np.cumprod(_R_OFFSET - factor[:, None, None] * _R_SLOPE, axis=1)
 
 
 _PREDICT, _PSI, _UPDATE, _BLOCK, _U = _order_tables()
+_OUTSIDE = np.eye(MAX_ORDER + 1) * (1 - _BLOCK)  # identity outside the order's block
 
 
 def _rms(x: FloatArray) -> FloatArray:
@@ -124,9 +130,8 @@ class _Batch:
     def change_differences(self, members, factor) -> None:
         """Scipy's ``change_D`` (rescale D to a step ``factor`` times the old) for ``members``."""
         order = self.order[members]
-        block = _BLOCK[order]
-        ru = (_r_matrix(factor) * block) @ _U[order]
-        change = np.swapaxes(ru, 1, 2) + np.eye(MAX_ORDER + 1) * (1 - block)
+        ru = (_r_matrix(factor) * _BLOCK[order]) @ _U[order]
+        change = np.swapaxes(ru, 1, 2) + _OUTSIDE[order]
         top = self.differences[members, : MAX_ORDER + 1]
         self.differences[members, : MAX_ORDER + 1] = change @ top
 
@@ -175,10 +180,7 @@ def solve_batched_bdf(
     x0 = np.asarray(x0, dtype=float)
     size, n = x0.shape
     t_bound = float(t_eval[-1])
-    identity = np.eye(n)
     newton_tol = max(10 * EPS / rtol, min(0.03, rtol**0.5))
-    # scipy rejects steps below 10 ulp(t); below this bound we check exactly.
-    tiny_step = 10 * np.spacing(max(abs(t0), abs(t_bound)))
 
     def matrices(t, ids):
         return a0 + stiffness(t, ids)[:, None, None] * a1
@@ -207,7 +209,18 @@ def solve_batched_bdf(
         next_output=np.zeros(size, dtype=np.intp),
     )
     output = np.empty((size, t_eval.size, n))
+    # Divisions by zero and infinities are part of scipy's control logic (a zero error norm
+    # gives an infinite step factor, capped), and a non-finite Newton update is detected.
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol)
+    return output
 
+
+def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol):
+    """The step loop of :func:`solve_batched_bdf`: one step attempt per member per pass."""
+    identity = np.eye(forcing.size)
+    # scipy rejects steps below 10 ulp(t); below this bound we check exactly.
+    tiny_step = 10 * np.spacing(max(abs(float(s.t[0])), abs(t_bound)))
     while s.ids.size:
         if s.h_abs.min() < tiny_step and np.any(
             s.h_abs < 10 * np.abs(np.nextafter(s.t, np.inf) - s.t)
@@ -279,15 +292,13 @@ def solve_batched_bdf(
             accepted = slice(None)
         elif not accepted.any():
             continue
-        t_old = s.t[accepted]
         s.t[accepted] = t_new[accepted]
         s.fresh_jac[accepted] = False
         _accept(s, accepted, d[accepted], scale[accepted], error_norm[accepted], safety[accepted])
-        _dense_output(output, t_eval, s, accepted, t_old)
+        _dense_output(output, t_eval, s, accepted)
         finished = s.t >= t_bound
         if finished.any():
             s.keep(~finished)
-    return output
 
 
 def _initial_step(rhs, t, x0, f0, t_bound, rtol, atol):
@@ -324,19 +335,19 @@ def _newton(system, forcing, x_predict, c, psi, inverse, scale, tol):
     for k in range(NEWTON_MAXITER):
         dx = u if k == 0 else u + (iteration_matrix @ d[..., None])[..., 0]
         dx_norm = _rms(dx / scale)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        # (Floating-point warnings are off: see solve_batched_bdf.)
+        if k:
             rate = dx_norm / norm_old
-            if k:
-                stop = (rate >= 1) | (rate ** (NEWTON_MAXITER - k) / (1 - rate) * dx_norm > tol)
-                stop |= ~np.isfinite(dx_norm)
-                iterations[live & stop] = k + 1
-                live &= ~stop
-                done = live & ((dx_norm == 0) | (rate / (1 - rate) * dx_norm < tol))
-            else:
-                stop = ~np.isfinite(dx_norm)
-                iterations[stop] = 1
-                live &= ~stop
-                done = live & (dx_norm == 0)
+            stop = (rate >= 1) | (rate ** (NEWTON_MAXITER - k) / (1 - rate) * dx_norm > tol)
+            stop |= ~np.isfinite(dx_norm)
+            iterations[live & stop] = k + 1
+            live &= ~stop
+            done = live & ((dx_norm == 0) | (rate / (1 - rate) * dx_norm < tol))
+        else:
+            stop = ~np.isfinite(dx_norm)
+            iterations[stop] = 1
+            live &= ~stop
+            done = live & (dx_norm == 0)
         d = np.where(live[:, None], d + dx, d)
         converged |= done
         iterations[done] = k + 1
@@ -370,8 +381,7 @@ def _accept(s, accepted, d, scale, error_norm, safety):
     upper_const = _ERROR_CONST[np.minimum(order + 1, MAX_ORDER)]
     upper = np.where(order < MAX_ORDER, _rms(upper_const[:, None] * upper_row / scale), np.inf)
     norms = np.stack([lower, error_norm, upper], axis=1)
-    with np.errstate(divide="ignore"):
-        factors = norms ** (-1 / (order[:, None] + np.arange(3)))
+    factors = norms ** (-1 / (order[:, None] + np.arange(3)))  # inf ** -p = 0
     s.order[members] = order + np.argmax(factors, axis=1) - 1
     factor = np.minimum(MAX_FACTOR, safety * np.max(factors, axis=1))
     s.h_abs[members] *= factor
@@ -380,21 +390,40 @@ def _accept(s, accepted, d, scale, error_norm, safety):
     s.factored[members] = False
 
 
-def _dense_output(output, t_eval, s, accepted, t_old):
-    """Write the output samples in (t_old, t] of the members that just stepped."""
-    members = (
-        np.flatnonzero(accepted) if isinstance(accepted, np.ndarray) else np.arange(t_old.size)
-    )
+def _dense_output(output, t_eval, s, accepted):
+    """Write the output samples in (t_old, t] of the members that just stepped.
+
+    Scipy's ``BdfDenseOutput``: the interpolating polynomial of the difference array.
+    """
+    members = np.flatnonzero(accepted) if isinstance(accepted, np.ndarray) else _all(s)
     first = s.next_output[members]
     last = np.searchsorted(t_eval, s.t[members], side="right")
-    due = last > first
-    for member, start, stop in zip(members[due], first[due], last[due], strict=True):
-        order, h, t = s.order[member], s.h_abs[member], s.t[member]
-        times = t_eval[start:stop]
-        shifts = t - h * np.arange(order)
-        x = (times[None, :] - shifts[:, None]) / (h * (1 + np.arange(order)))[:, None]
-        rows = s.differences[member]
-        output[s.ids[member], start:stop] = (
-            rows[1 : order + 1].T @ np.cumprod(x, axis=0)
-        ).T + rows[0]
     s.next_output[members] = last
+    due = last > first
+    if not due.any():
+        return
+    members, first, last = members[due], first[due], last[due]
+    single = last == first + 1  # a step is usually shorter than the sample interval
+    if single.any():
+        m = members[single]
+        order, h = s.order[m][:, None], s.h_abs[m][:, None]
+        j = np.arange(MAX_ORDER)
+        x = (t_eval[first[single]][:, None] - (s.t[m][:, None] - h * j)) / (h * (1 + j))
+        used = j < order
+        powers = np.cumprod(np.where(used, x, 1.0), axis=1) * used
+        rows = s.differences[m]
+        output[s.ids[m], first[single]] = rows[:, 0] + np.einsum(
+            "bj,bjn->bn", powers, rows[:, 1 : MAX_ORDER + 1]
+        )
+    for member, start, stop in zip(members[~single], first[~single], last[~single], strict=True):
+        order, h, t = s.order[member], s.h_abs[member], s.t[member]
+        shifts = t - h * np.arange(order)
+        x = (t_eval[start:stop][None, :] - shifts[:, None]) / (h * (1 + np.arange(order)))[:, None]
+        rows = s.differences[member]
+        values = (rows[1 : order + 1].T @ np.cumprod(x, axis=0)).T + rows[0]
+        output[s.ids[member], start:stop] = values
+
+
+def _all(s) -> NDArray[np.intp]:
+    """Positions of every member of the batch."""
+    return np.arange(s.ids.size)

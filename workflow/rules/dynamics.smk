@@ -36,6 +36,8 @@ rule gather_signals:
         fourier="results/{study}/fourier.nc",
     log:
         "results/{study}/logs/gather_signals.log",
+    benchmark:
+        "results/{study}/benchmarks/gather_signals.tsv"
     conda:
         "../envs/gearcrack.yaml"
     params:

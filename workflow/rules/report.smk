@@ -25,6 +25,8 @@ rule report:
         ),
     log:
         "results/{study}/logs/report.log",
+    benchmark:
+        "results/{study}/benchmarks/report.tsv"
     conda:
         "../envs/gearcrack.yaml"
     params:

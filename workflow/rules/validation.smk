@@ -9,6 +9,8 @@ rule validation:
         md="results/{study}/validation.md",
     log:
         "results/{study}/logs/validation.log",
+    benchmark:
+        "results/{study}/benchmarks/validation.tsv"
     conda:
         "../envs/gearcrack.yaml"
     params:
