@@ -11,6 +11,7 @@ from scipy import stats
 
 from gearcrack import analysis, tsa
 from gearcrack import indicators as ind
+from gearcrack import residuals as res
 from gearcrack.noise import (
     NOISY_INDICATORS,
     NOISY_SIGNALS,
@@ -344,6 +345,38 @@ def test_roc_auc_matches_mann_whitney():
     np.testing.assert_allclose(roc_auc(h, c), u / (50 * 70), rtol=1e-12)
 
 
+def rank_auc(h: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """The AUC from the cracked mid-ranks in the pooled sample (samples on axis 0)."""
+    lead = np.broadcast_shapes(h.shape[1:], c.shape[1:])
+    pooled = np.concatenate(
+        [np.broadcast_to(h, (h.shape[0], *lead)), np.broadcast_to(c, (c.shape[0], *lead))]
+    )
+    ranks = stats.rankdata(pooled, axis=0)  # NaN slices stay NaN
+    u = ranks[h.shape[0] :].sum(axis=0) - c.shape[0] * (c.shape[0] + 1) / 2
+    return u / (h.shape[0] * c.shape[0])
+
+
+def test_roc_auc_equals_the_rank_sum_with_ties_nan_and_broadcasting():
+    rng = np.random.default_rng(4)
+    for trial in range(30):
+        shape = (int(rng.integers(1, 40)), 3, 1)
+        h = rng.integers(0, 5, shape).astype(float)  # many ties
+        c = rng.integers(0, 6, (int(rng.integers(1, 40)), 3, 4)).astype(float)
+        if trial % 2:
+            h, c = rng.standard_normal(h.shape), rng.standard_normal(c.shape)
+        if trial % 3 == 0:
+            h[0, 1, 0] = np.nan
+            c[-1, 2, 3] = np.nan
+        if trial % 5 == 0:
+            h[0, 0, 0] = c[0, 0, 0] = np.inf
+        # A healthy sample shared by the cracked samples beside it, and one per sample.
+        for hh in (h, np.broadcast_to(h, (h.shape[0], 3, 4)).copy()):
+            np.testing.assert_array_equal(roc_auc(hh, c), rank_auc(hh, c))
+        np.testing.assert_array_equal(
+            roc_auc(np.moveaxis(h, 0, 2), np.moveaxis(c, 0, 2), axis=2), rank_auc(h, c)
+        )
+
+
 @pytest.mark.parametrize("d", [0.0, 0.5, 1.5])
 def test_roc_auc_of_normal_shift(d):
     # AUC = Phi(d / sqrt 2); variance of the U-statistic from the exact pair probabilities
@@ -440,9 +473,122 @@ def test_more_realizations_keep_the_first_and_chunking_does_not_matter():
     x = gear_signals()
     a = run(x, snr_db=[10.0], realizations=3, chunk_size=2)
     b = run(x, snr_db=[10.0], realizations=5, chunk_size=32)
+    c = run(x, snr_db=[10.0], realizations=5, chunk_size=1)
     np.testing.assert_array_equal(a.values, b.values[:, :3])
     np.testing.assert_array_equal(a.sigma0, b.sigma0[:, :3])
+    np.testing.assert_array_equal(c.values, b.values)
+    np.testing.assert_array_equal(c.sigma0, b.sigma0)
     assert not np.array_equal(b.values[:, 0], b.values[:, 1], equal_nan=True)
+
+
+def campaign(x: np.ndarray, snr: float, r: int, seed: int, **kw) -> tuple[dict, dict]:
+    """Realization ``r`` of a campaign one record at a time with the library functions.
+
+    The reference for the batched pipeline of noisy_indicators: the documented noise streams
+    (noise_rng(seed, role, snr, level key), realizations drawn in sequence), healthy sigma0
+    baselines (level 0) except Method 2 (``m2_level``), the ten baseline levels of ``run``.
+    """
+    ref_rms = float(ind.rms(x[0]))
+
+    def record(role: int, i: int | None) -> np.ndarray:
+        keys = (role, snr) if i is None else (role, snr, float(LEVELS[i]))
+        return add_noise(x[i or 0], snr, r + 1, noise_rng(seed, *keys), reference_rms=ref_rms)[r]
+
+    m2_level = kw.get("m2_level", 0)
+    variant, remove_mean = kw.get("variant", "two_sided"), kw.get("remove_mean", False)
+    meas = np.stack([record(0, i) for i in range(x.shape[0])])
+    ref = record(1, None)
+    if kw.get("method2_reference") == "synchronous":
+        ref = tsa.synchronous_component(ref, THETA)
+    method = kw.get("tsa_method", "fourier")
+
+    def signals(rec: np.ndarray) -> dict[str, np.ndarray]:
+        avg = tsa.time_synchronous_average(
+            rec, THETA, samples_per_revolution=334, method=method
+        ).average
+        m1 = res.residual_method1(rec, **COMMON, variant=variant, remove_mean=remove_mean)
+        return {
+            "original": rec,
+            "residual_method1": m1,
+            "residual_method2": res.residual_method2(rec, ref),
+            "tsa_residual": tsa.tsa_residual(avg, 8, 10, 19),
+            "tsa_difference": tsa.tsa_difference(avg, 8, 10, 19),
+        }
+
+    sig = signals(meas)
+    healthy, m2 = signals(record(2, 0)), signals(record(2, m2_level))
+    values, sigma0 = {}, {}
+    for name, rec in sig.items():
+        s0 = float(np.std((m2 if name == "residual_method2" else healthy)[name], ddof=1))
+        sigma0[name] = s0
+        v = {key: f(rec) for key, f in ind.TIME_DOMAIN_INDICATORS.items()}
+        v |= {"fgp": ind.fgp(rec, s0), "fgp1": ind.fgp1(rec, s0)}
+        if name in ("original", "tsa_difference"):
+            d = rec
+            if name == "original":
+                d = res.difference_signal(rec, **COMMON, remove_mean=remove_mean)
+            v |= {"fm4": ind.fm4(d), "m6a": ind.m6a(d), "m8a": ind.m8a(d)}
+        if name in ("residual_method1", "residual_method2", "tsa_residual"):
+            v["na4"] = ind.na4(rec)
+        values[name] = v
+    base = np.stack([record(3, i) for i in range(10)])
+    mean, std = ind.baseline_statistics(ind.fft_magnitude(base))
+    values["original"]["frequency_fgp"] = ind.frequency_domain_fgp(
+        ind.fft_magnitude(meas), mean, std
+    )
+    return values, sigma0
+
+
+# The batched moments are sums of products instead of powers: round-off apart.
+_ROUND_OFF = ("kurtosis", "s_r", "s_alpha", "fm4", "m6a", "m8a", "na4")
+
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        {},
+        {"m2_level": 11},
+        {"variant": "thesis", "remove_mean": True},
+        {"tsa_method": "cubic", "method2_reference": "synchronous"},
+    ],
+)
+def test_batched_campaigns_equal_one_record_at_a_time(kw):
+    x = gear_signals()
+    seed, snr = 11, 6.0
+    options = {"sigma0_index": {"residual_method2": kw.get("m2_level", 0)}}
+    options |= {"method1_variant": kw.get("variant", "two_sided")}
+    options |= {"remove_mean": kw.get("remove_mean", False)}
+    options |= {key: kw[key] for key in ("tsa_method", "method2_reference") if key in kw}
+    out = run(x, snr_db=[snr], realizations=3, seed=seed, level_keys=LEVELS.tolist(), **options)
+    for r in range(3):
+        values, sigma0 = campaign(x, snr, r, seed, **kw)
+        for name, v in values.items():
+            # A cubic spline's round-off depends on the batch it is solved for, and the TSA
+            # residual is small beside the averaged revolution (as it was before batching).
+            rough = kw.get("tsa_method") == "cubic" and name.startswith("tsa")
+            s0 = out.sigma0[0, r, NOISY_SIGNALS.index(name)]
+            assert s0 == (pytest.approx(sigma0[name], rel=1e-11) if rough else sigma0[name])
+            assert set(v) == {i for i in NOISY_INDICATORS if not np.all(np.isnan(out.get(name, i)))}
+            for indicator, expected in v.items():
+                got = out.get(name, indicator)[0, r]
+                if indicator in _ROUND_OFF or rough:
+                    np.testing.assert_allclose(got, expected, rtol=1e-11 if rough else 1e-13)
+                else:
+                    np.testing.assert_array_equal(got, expected, err_msg=f"{name} {indicator}")
+
+
+def test_fgp_of_huge_excesses_and_zero_sigma0():
+    # Excesses beyond 2**53 / n take the literal sums; sigma0 = 0 gives NaN.
+    from gearcrack.noise import _fgp_pair  # noqa: PLC0415 -- a private helper
+
+    x = np.random.default_rng(3).standard_normal((3, 2, 50))
+    x[1, 0, 7] = 1e20
+    s0 = np.array([0.5, 1e-3, 0.0])
+    f, f1 = _fgp_pair(x - x.mean(axis=-1, keepdims=True), s0, 3.0)
+    for i in (0, 1):
+        np.testing.assert_array_equal(f[i], ind.fgp(x[i], s0[i]))
+        np.testing.assert_array_equal(f1[i], ind.fgp1(x[i], s0[i]))
+    assert np.all(np.isnan(f[2])) and np.all(np.isnan(f1[2]))
 
 
 def test_method2_residual_noise_of_the_healthy_gear():

@@ -170,7 +170,9 @@ def test_noisy_example_is_realization_zero(dataset):
     levels = dataset["crack_level_example"].to_numpy()
     k = dataset["indicator_value"].sel(snr_db=20.0, realization=0, signal="tsa_residual")
     expected = k.sel(indicator="kurtosis", crack_level=levels).to_numpy()
-    np.testing.assert_array_equal(ind.kurtosis(ex), expected)
+    # The campaigns' fourth moments are sums of products, equal to the powers to round-off.
+    np.testing.assert_allclose(ind.kurtosis(ex), expected, rtol=1e-13)
+    np.testing.assert_array_equal(ind.rms(ex), k.sel(indicator="rms", crack_level=levels))
     assert not np.array_equal(ex, dataset["tsa_residual_example"].to_numpy())
 
 

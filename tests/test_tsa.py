@@ -14,6 +14,7 @@ from gearcrack.tsa import (
     time_synchronous_average,
     tsa_difference,
     tsa_residual,
+    tsa_residual_and_difference,
     whole_revolution_record,
 )
 
@@ -209,6 +210,24 @@ def test_difference_removes_first_sidebands_keeps_second():
     np.testing.assert_allclose(tsa_residual(x, 8, 10, TEETH), x, atol=1e-12)
 
 
+def test_residual_and_difference_from_one_fft():
+    x = np.random.default_rng(6).standard_normal((2, 3, 334))
+    r, d = tsa_residual_and_difference(x, 8, 10, TEETH)
+    np.testing.assert_array_equal(r, tsa_residual(x, 8, 10, TEETH))
+    np.testing.assert_array_equal(d, tsa_difference(x, 8, 10, TEETH))
+    # Also the memory layout (downstream sums follow it) of a non-contiguous input.
+    xt = np.random.default_rng(7).standard_normal((334, 3)).T
+    r, d = tsa_residual_and_difference(xt, 8, 10, TEETH)
+    for got, expected in (
+        (r, tsa_residual(xt, 8, 10, TEETH)),
+        (d, tsa_difference(xt, 8, 10, TEETH)),
+    ):
+        np.testing.assert_array_equal(got, expected)
+        assert got.strides == expected.strides
+    with pytest.raises(ValueError, match="above the highest order"):
+        tsa_residual_and_difference(np.zeros(305), 8, 10, TEETH)
+
+
 def test_removed_orders():
     np.testing.assert_array_equal(removed_orders(2, 3, 10), [0, 1, 2, 3, 10, 20])
     np.testing.assert_array_equal(
@@ -281,6 +300,22 @@ def test_bad_arguments(kwargs, match):
     theta = nominal_shaft_angle(N, FS, F1)
     with pytest.raises(ValueError, match=match):
         time_synchronous_average(np.ones(N), theta, **kwargs)
+
+
+def test_given_spectrum_gives_the_same_average():
+    theta = nominal_shaft_angle(N, FS, F1)
+    x = np.random.default_rng(7).standard_normal((4, N))
+    spectrum = np.fft.rfft(x, axis=-1)
+    for m in (334, 100):
+        a = time_synchronous_average(x, theta, samples_per_revolution=m)
+        b = time_synchronous_average(x, theta, samples_per_revolution=m, spectrum=spectrum)
+        np.testing.assert_array_equal(a.average, b.average)
+    with pytest.raises(ValueError, match="rfft of signal"):
+        time_synchronous_average(x, theta, samples_per_revolution=334, spectrum=spectrum[0])
+    with pytest.raises(ValueError, match="only used with method='fourier'"):
+        time_synchronous_average(
+            x, theta, samples_per_revolution=334, method="cubic", spectrum=spectrum
+        )
 
 
 def test_bad_records():

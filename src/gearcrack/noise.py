@@ -51,7 +51,6 @@ from typing import Any, Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import stats
 
 from gearcrack import indicators as ind
 from gearcrack import residuals as res
@@ -607,11 +606,23 @@ def roc_auc(
     n1, n2 = h.shape[-1], c.shape[-1]
     if n1 == 0 or n2 == 0:
         raise ValueError("healthy_values and cracked_values must not be empty along axis")
-    pooled = np.concatenate(
-        [np.broadcast_to(h, (*lead, n1)), np.broadcast_to(c, (*lead, n2))], axis=-1
-    )
-    ranks = stats.rankdata(pooled, axis=-1)  # mid-ranks; NaN rows stay NaN
-    u = ranks[..., n1:].sum(axis=-1) - n2 * (n2 + 1) / 2
+    # U = #(h < c) + #(h = c) / 2 by counting against each sorted healthy sample once (the
+    # sum of the cracked mid-ranks minus n2 (n2 + 1) / 2 in the pooled sample, the same whole
+    # or half number); a healthy sample broadcast over other axes serves them all.
+    c = np.broadcast_to(c, (*lead, n2))
+    u = np.empty(lead)
+    for idx in np.ndindex(*h.shape[:-1]):
+        block = tuple(
+            i if size > 1 else slice(None) for i, size in zip(idx, h.shape[:-1], strict=True)
+        )
+        sample = np.sort(h[idx])
+        if np.isnan(sample[-1]):  # NaN sorts last
+            u[block] = np.nan
+            continue
+        cb = c[block]
+        below = np.searchsorted(sample, cb, "left") + np.searchsorted(sample, cb, "right")
+        u[block] = below.sum(axis=-1) / 2
+    u[np.isnan(c).any(axis=-1)] = np.nan
     auc = u / (n1 * n2)
     if direction_agnostic:
         auc = np.maximum(auc, 1 - auc)
@@ -674,14 +685,295 @@ class NoisyIndicators:
         )
 
 
-def _fgp_pair(x: FloatArray, s0: FloatArray, k: float) -> tuple[FloatArray, FloatArray]:
-    """FGP and FGP1 with a per-realization sigma0 ``(rc,)``; NaN where sigma0 is 0."""
+def _ratio(num: FloatArray, den: FloatArray) -> FloatArray:
+    """``num / den``, NaN where ``den == 0``, as :mod:`gearcrack.indicators` divides."""
+    out = np.full(np.broadcast_shapes(num.shape, den.shape), np.nan)
+    np.divide(num, den, out=out, where=den != 0)
+    return out
+
+
+class _Moments(NamedTuple):
+    """What the indicators of records ``x`` (..., n) share, reduced over time (see _moments)."""
+
+    deviation: FloatArray
+    """``x - mean(x)`` (keepdims mean), as :func:`gearcrack.indicators.fgp` uses it."""
+    ptp: FloatArray
+    """Peak-to-peak range of ``x``."""
+    m2: FloatArray
+    """``mean(c**2)``, ``c`` the centred record."""
+    even: dict[int, FloatArray]
+    """``mean(c**order)`` by even order (4, 6, 8)."""
+    m_abs: FloatArray | None
+    """``mean(|c|)`` (None without ``absolute``)."""
+    m_abs3: FloatArray | None
+    """``mean(|c|**3)``."""
+    max_abs: FloatArray | None
+    """``max(|c|)``."""
+
+
+def _moments(
+    x: FloatArray, orders: Sequence[int], *, exact: bool, absolute: bool = True
+) -> _Moments:
+    """Means of powers of the centred records ``x`` (time last), computed once per record.
+
+    The centred record ``c`` is that of :mod:`gearcrack.indicators`: ``x - mean(x)``, exactly
+    0 for a constant record.  ``m2``, ``m_abs``, ``max_abs`` and ``ptp`` are the values the
+    indicators compute, bit for bit; with ``exact`` so are ``|c|**3`` and ``c**order`` (as
+    ``c**order``).  Otherwise those are sums of products (``c**4 = c**2 c**2``, ``|c|**3 =
+    |c| c**2``, ...), which differ by round-off only (relative ~1e-15: positive terms, no
+    cancellation) and are much cheaper: numpy's vectorized ``pow`` falls back to a slow scalar
+    path for every negative base, half of a centred record.
+    """
+    top = np.max(x, axis=-1, keepdims=True)
+    bottom = np.min(x, axis=-1, keepdims=True)
+    ptp = top - bottom  # numpy.ptp
+    mean = x.mean(axis=-1, keepdims=True)
+    deviation = x - mean
+    constant = ptp == 0
+    # Rounding x - mean is monotonic in x, so max|c| = max(top - mean, mean - bottom) exactly.
+    max_abs = np.maximum(top - mean, mean - bottom)[..., 0]
+    c = deviation
+    if constant.any():
+        c = np.where(constant, 0.0, deviation)
+        max_abs = np.where(constant[..., 0], 0.0, max_abs)
+    c2 = c**2
+    even: dict[int, FloatArray] = {}
+    if exact:
+        for order in orders:
+            even[order] = np.mean(c**order, axis=-1)
+    elif orders:
+        if not set(orders) <= {4, 6, 8}:
+            raise ValueError(f"orders must be among 4, 6, 8, got {orders}")
+        even[4] = _mean_product(c2, c2)
+        if 6 in orders or 8 in orders:
+            c4 = c2 * c2
+            if 6 in orders:
+                even[6] = _mean_product(c4, c2)
+            if 8 in orders:
+                even[8] = _mean_product(c4, c4)
+    m_abs = m_abs3 = None
+    if absolute:
+        a = np.abs(c)
+        m_abs = np.mean(a, axis=-1)
+        m_abs3 = np.mean(a**3, axis=-1) if exact else _mean_product(a, c2)
+    else:
+        max_abs = None
+    return _Moments(deviation, ptp[..., 0], np.mean(c2, axis=-1), even, m_abs, m_abs3, max_abs)
+
+
+def _mean_product(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``mean(a b)`` over the last axis without the product array."""
+    return np.einsum("...i,...i->...", a, b) / a.shape[-1]
+
+
+def _shape_values(m: _Moments) -> dict[str, FloatArray]:
+    """rms, kurtosis, s_r, s_alpha, crest factor and peak (:mod:`gearcrack.indicators`)."""
+    rms = np.sqrt(m.m2)
+    return {
+        "rms": rms,
+        "kurtosis": _ratio(m.even[4], m.m2**2.0),
+        "s_r": _ratio(m.m_abs3, m.m2**1.5),
+        "s_alpha": _ratio(m.m_abs3, m.m_abs**3),
+        "crest_factor": _ratio(m.max_abs, rms),
+        "peak": 0.5 * m.ptp,
+    }
+
+
+def _difference_values(m: _Moments) -> dict[str, FloatArray]:
+    """FM4, M6A and M8A of difference signals (:mod:`gearcrack.indicators`)."""
+    return {
+        name: _ratio(m.even[order], m.m2 ** (order / 2))
+        for name, order in (("fm4", 4), ("m6a", 6), ("m8a", 8))
+    }
+
+
+def _na4(m: _Moments) -> FloatArray:
+    """NA4 (:func:`gearcrack.indicators.na4`) with the runs (levels) on the last axis of ``m``."""
+    runs = np.arange(1, m.m2.shape[-1] + 1)
+    running_var = np.cumsum(m.m2, axis=-1) / runs
+    return _ratio(m.even[4], running_var**2)
+
+
+def _fgp_pair(deviation: FloatArray, s0: FloatArray, k: float) -> tuple[FloatArray, FloatArray]:
+    """FGP and FGP1 (:mod:`gearcrack.indicators`) of records ``(rc, ..., n)``, the same values.
+
+    ``deviation`` is ``x - mean(x)``, ``s0`` the per-realization sigma0 ``(rc,)``; NaN where
+    sigma0 is 0.
+    """
     ok = s0 > 0
-    s = np.where(ok, s0, 1.0)[:, None]
-    bad = ~ok[:, None]
-    f = np.where(bad, np.nan, ind.fgp(x, s, k=k))
-    f1 = np.where(bad, np.nan, ind.fgp1(x, s, k=k))
+    s = np.where(ok, s0, 1.0)
+    if not np.all(np.isfinite(s)):
+        raise ValueError("sigma0 must be finite: a baseline record holds a NaN or inf")
+    n = deviation.shape[-1]
+    lead = (-1,) + (1,) * (deviation.ndim - 1)
+    t = k * s
+    # fl(d / t) > 1 implies d > t, so only those samples are divided: the same excesses.
+    hits = np.flatnonzero(deviation > t.reshape(lead))
+    excess = deviation.ravel()[hits] / t[hits // (deviation.size // s.size)]
+    hits, excess = hits[excess > 1.0], excess[excess > 1.0]
+    records = hits // n
+    size = deviation.size // n
+    count = np.bincount(records, minlength=size).reshape(deviation.shape[:-1])
+    # FGP1's weights are whole numbers (1, or floor(excess) + 1 for an outlier), so its sums
+    # are exact in any order while below 2**53: then only the (few) outliers are summed.
+    weight = np.floor(excess) + 1.0
+    if weight.size == 0 or weight.max() * n < 2.0**53:
+        s1 = np.bincount(records, weights=weight, minlength=size).reshape(count.shape)
+        total = s1 + (n - count)
+    else:
+        excess = deviation / t.reshape(lead)
+        w = np.where(excess > 1.0, np.floor(excess) + 1.0, 1.0)
+        s1, total = np.sum(w * (excess > 1.0), axis=-1), np.sum(w, axis=-1)
+    bad = ~ok.reshape(lead[:-1])
+    f = np.where(bad, np.nan, 100.0 * (count / n))
+    f1 = np.where(bad, np.nan, 100.0 * s1 / total)
     return f, f1
+
+
+class _Pipeline:
+    """The signals and indicators of one batch of campaigns (:func:`noisy_indicators`).
+
+    Everything that does not depend on the noise -- bins, orders, the shaft angle -- is fixed
+    once; each record is transformed once and its spectrum serves the Method 1 residual, the
+    difference signal, the TSA and the frequency-domain FGP.
+    """
+
+    def __init__(
+        self,
+        *,
+        n: int,
+        fs: float,
+        mesh_frequency: float,
+        shaft_frequency: float,
+        n_mesh_harmonics: int,
+        n_shaft_harmonics: int,
+        teeth: int,
+        samples_per_revolution: int,
+        tsa_method: str,
+        method1_variant: str,
+        remove_mean: bool,
+        threshold_sigma: float,
+        std_ddof: int,
+        sigma0_index: Mapping[str, int],
+    ) -> None:
+        self.n = n
+        self.angle = tsa_mod.nominal_shaft_angle(n, fs, shaft_frequency)
+        self.m_rev = samples_per_revolution
+        self.tsa_method = tsa_method
+        self.nm, self.ns, self.teeth = n_mesh_harmonics, n_shaft_harmonics, teeth
+        self.variant, self.remove_mean = method1_variant, remove_mean
+        self.k, self.ddof = threshold_sigma, std_ddof
+        self.s0_index = dict(sigma0_index)
+        self.m1_kw = {
+            "fs": fs,
+            "mesh_frequency": mesh_frequency,
+            "shaft_frequency": shaft_frequency,
+            "n_mesh_harmonics": n_mesh_harmonics,
+            "n_shaft_harmonics": n_shaft_harmonics,
+        }
+        # The bins gearcrack.residuals zeroes (residual_method1 two-sided, difference_signal).
+        shaft = res.harmonic_bins(n, fs, shaft_frequency, n_shaft_harmonics)
+        mesh = res.harmonic_bins(n, fs, mesh_frequency, n_mesh_harmonics)
+        sidebands = res.harmonic_bins(
+            n,
+            fs,
+            mesh_frequency,
+            n_mesh_harmonics,
+            sideband_spacing=shaft_frequency,
+            n_sidebands=1,
+        )
+        dc = [0] if remove_mean else []
+        self.m1_bins = np.union1d(np.union1d(mesh, shaft), dc).astype(np.intp)
+        self.d_bins = np.union1d(np.union1d(sidebands, shaft), dc).astype(np.intp)
+        self.magnitude_bins = np.arange((n + 1) // 2)
+
+    def _without(self, spectrum: np.ndarray, bins: np.ndarray) -> FloatArray:
+        kept = spectrum.copy(order="K")
+        kept[..., bins] = 0.0
+        return np.fft.irfft(kept, n=self.n, axis=-1)
+
+    def method1(self, rec: FloatArray, spectrum: np.ndarray) -> FloatArray:
+        """:func:`gearcrack.residuals.residual_method1` of ``rec`` (``spectrum = rfft(rec)``)."""
+        if self.variant == "two_sided":
+            return self._without(spectrum, self.m1_bins)
+        return res.residual_method1(
+            rec, **self.m1_kw, variant=self.variant, remove_mean=self.remove_mean
+        )
+
+    def difference(self, spectrum: np.ndarray) -> FloatArray:
+        """:func:`gearcrack.residuals.difference_signal` of the record of ``spectrum``."""
+        return self._without(spectrum, self.d_bins)
+
+    def signals(
+        self, rec: FloatArray, ref: FloatArray, spectrum: np.ndarray | None = None
+    ) -> dict[str, FloatArray]:
+        """Every signal kind of records ``rec`` (rc, ..., n) with Method 2 reference (rc, n)."""
+        if spectrum is None:
+            spectrum = np.fft.rfft(rec, axis=-1)
+        ref_b = ref.reshape(ref.shape[0], *([1] * (rec.ndim - 2)), self.n)
+        avg = tsa_mod.time_synchronous_average(
+            rec,
+            self.angle,
+            samples_per_revolution=self.m_rev,
+            method=self.tsa_method,
+            spectrum=spectrum if self.tsa_method == "fourier" else None,
+        ).average
+        tsa_res, tsa_diff = tsa_mod.tsa_residual_and_difference(avg, self.nm, self.ns, self.teeth)
+        return {
+            "original": rec,
+            "residual_method1": self.method1(rec, spectrum),
+            "residual_method2": res.residual_method2(rec, ref_b),
+            "tsa_residual": tsa_res,
+            "tsa_difference": tsa_diff,
+        }
+
+    def values(
+        self,
+        meas: FloatArray,
+        ref: FloatArray,
+        s0_records: Mapping[int, FloatArray],
+        baseline: FloatArray | None,
+        *,
+        exact: bool,
+    ) -> tuple[FloatArray, FloatArray]:
+        """Indicator values ``(rc, signal, indicator, level)`` and sigma0 ``(rc, signal)``.
+
+        ``meas`` (rc, level, n) are the measured records, ``ref`` (rc, n) the Method 2
+        references, ``s0_records`` the sigma0 baseline records (rc, n) by level and
+        ``baseline`` (rc, baseline level, n) the spectral baseline records (None: no
+        frequency-domain FGP).  ``exact``: see :func:`_moments`.
+        """
+        rc, n_levels = meas.shape[:2]
+        out = np.full((rc, len(NOISY_SIGNALS), len(NOISY_INDICATORS), n_levels), np.nan)
+        sigma0 = np.empty((rc, len(NOISY_SIGNALS)))
+        col = {name: i for i, name in enumerate(NOISY_INDICATORS)}
+        spectrum = np.fft.rfft(meas, axis=-1)
+        sig = self.signals(meas, ref, spectrum)
+        s0_sig = {i: self.signals(r, ref) for i, r in s0_records.items()}
+        for j, name in enumerate(NOISY_SIGNALS):
+            s0 = np.std(s0_sig[self.s0_index[name]][name], axis=-1, ddof=self.ddof)
+            sigma0[:, j] = s0
+            orders = (4, 6, 8) if name == "tsa_difference" else (4,)
+            m = _moments(sig[name], orders, exact=exact)
+            row = _shape_values(m)
+            row["fgp"], row["fgp1"] = _fgp_pair(m.deviation, s0, self.k)
+            if name in _DIFFERENCE_ROWS:
+                # The original record's difference signal; tsa_difference is one itself.
+                d = m
+                if name == "original":
+                    d = _moments(self.difference(spectrum), (4, 6, 8), exact=exact, absolute=False)
+                row |= _difference_values(d)
+            if name in _NA4_ROWS:
+                row["na4"] = _na4(m)
+            for key, value in row.items():
+                out[:, j, col[key]] = value
+        if baseline is not None:
+            mean, std = ind.baseline_statistics(ind.fft_magnitude(baseline), axis=1, ddof=self.ddof)
+            magnitude = np.abs(np.take(spectrum, self.magnitude_bins, axis=-1))
+            out[:, 0, col["frequency_fgp"]] = ind.frequency_domain_fgp(
+                magnitude, mean[:, None, :], std[:, None, :], k=self.k
+            )
+        return out, sigma0
 
 
 def noisy_indicators(
@@ -709,7 +1001,7 @@ def noisy_indicators(
     tsa_method: tsa_mod.Method = "fourier",
     method1_variant: res.Variant = "two_sided",
     remove_mean: bool = False,
-    chunk_size: int = 32,
+    chunk_size: int = 4,
 ) -> NoisyIndicators:
     """Indicators of every signal kind on noisy realizations of a monitoring campaign.
 
@@ -757,7 +1049,10 @@ def noisy_indicators(
 
     With ``snr_db = inf`` no noise is drawn and every value equals the clean pipeline's
     (:mod:`gearcrack.analysis` with the same settings; pass ``sigma0_index`` its Method 2
-    reference level to match its Method 2 FGP).
+    reference level to match its Method 2 FGP).  Under noise the realizations are processed
+    in batches, each record transformed once; the values equal those of the functions named
+    above applied record by record, the kurtosis, S_r, S_alpha, FM4, M6A, M8A and NA4 to
+    round-off (relative ~1e-15: their moments are sums of products, not powers).
 
     Noise streams: :func:`noise_rng` ``(seed, role, snr_db, level_key)``, one per role
     (measurement, Method 2 reference, sigma0 baseline, spectral baseline), SNR and level, with
@@ -803,7 +1098,8 @@ def noisy_indicators(
         Options of :func:`gearcrack.residuals.residual_method1` (``remove_mean`` also of the
         difference signal).
     chunk_size
-        Realizations processed at once (memory only; results do not depend on it).
+        Realizations processed at once (memory and speed only; results do not depend on
+        it).  A few realizations of every level fit the CPU cache, which is fastest.
 
     Returns
     -------
@@ -871,7 +1167,6 @@ def noisy_indicators(
     ref_rms = float(ind.rms(x[h_idx]))
     if ref_rms <= 0:
         raise ValueError("the healthy signal is constant: its AC RMS, the SNR reference, is 0")
-    angle = tsa_mod.nominal_shaft_angle(n, rate, f1)
     m_rev = (
         math.ceil(rate / f1 - 1e-9)
         if samples_per_revolution is None
@@ -882,36 +1177,48 @@ def noisy_indicators(
         noise_kw.update(band=band, fs=rate)
     elif band is not None:
         raise ValueError("band is only used with noise_model='bandlimited'")
-    m1_kw = {
-        "fs": rate,
-        "mesh_frequency": fm,
-        "shaft_frequency": f1,
-        "n_mesh_harmonics": nm,
-        "n_shaft_harmonics": ns,
-    }
+    pipeline = _Pipeline(
+        n=n,
+        fs=rate,
+        mesh_frequency=fm,
+        shaft_frequency=f1,
+        n_mesh_harmonics=nm,
+        n_shaft_harmonics=ns,
+        teeth=teeth,
+        samples_per_revolution=m_rev,
+        tsa_method=tsa_method,
+        method1_variant=method1_variant,
+        remove_mean=remove_mean,
+        threshold_sigma=k,
+        std_ddof=ddof,
+        sigma0_index=s0_index,
+    )
 
-    def derived(rec: FloatArray, ref: FloatArray) -> dict[str, FloatArray]:
-        """Every signal kind of records ``rec`` (rc, ..., n) with Method 2 reference (rc, n)."""
-        ref_b = ref.reshape(ref.shape[0], *([1] * (rec.ndim - 2)), n)
-        avg = tsa_mod.time_synchronous_average(
-            rec, angle, samples_per_revolution=m_rev, method=tsa_method
-        ).average
-        return {
-            "original": rec,
-            "residual_method1": res.residual_method1(
-                rec, **m1_kw, variant=method1_variant, remove_mean=remove_mean
-            ),
-            "residual_method2": res.residual_method2(rec, ref_b),
-            "tsa_residual": tsa_mod.tsa_residual(avg, nm, ns, teeth),
-            "tsa_difference": tsa_mod.tsa_difference(avg, nm, ns, teeth),
-        }
+    def reference(ref: FloatArray) -> FloatArray:
+        return (
+            tsa_mod.synchronous_component(ref, pipeline.angle)
+            if method2_reference == "synchronous"
+            else ref
+        )
 
-    n_sig, n_ind = len(NOISY_SIGNALS), len(NOISY_INDICATORS)
-    values = np.full((snrs.size, n_real, n_sig, n_ind, n_levels), np.nan)
-    sigma0 = np.full((snrs.size, n_real, n_sig), np.nan)
-    col = {name: i for i, name in enumerate(NOISY_INDICATORS)}
+    values = np.full(
+        (snrs.size, n_real, len(NOISY_SIGNALS), len(NOISY_INDICATORS), n_levels), np.nan
+    )
+    sigma0 = np.full((snrs.size, n_real, len(NOISY_SIGNALS)), np.nan)
     s0_levels = sorted(set(s0_index.values()))
     for si, snr in enumerate(snrs.tolist()):
+        if math.isinf(snr):
+            # No noise: every campaign is the clean one.  One is computed, with the powers of
+            # gearcrack.indicators, so that the values are the clean pipeline's bit for bit.
+            v, s0 = pipeline.values(
+                x[None],
+                reference(x[h_idx][None]),
+                {i: x[i][None] for i in s0_levels},
+                None if base is None else x[base][None],
+                exact=True,
+            )
+            values[si], sigma0[si] = v, s0
+            continue
         gen_meas = [noise_rng(seed, _MEASUREMENT, snr, keys[i]) for i in range(n_levels)]
         gen_ref = noise_rng(seed, _REFERENCE, snr)
         gen_s0 = {i: noise_rng(seed, _SIGMA0_BASELINE, snr, keys[i]) for i in s0_levels}
@@ -921,53 +1228,22 @@ def noisy_indicators(
             meas = np.stack(
                 [add_noise(x[i], snr, rc, g, **noise_kw) for i, g in enumerate(gen_meas)], axis=1
             )
-            if math.isinf(snr):
-                ref = np.broadcast_to(x[h_idx], (rc, n)).copy()
-            else:
-                ref = add_noise(x[h_idx], snr, rc * rr, gen_ref, **noise_kw)
-                ref = ref.reshape(rc, rr, n).mean(axis=1)
-            if method2_reference == "synchronous":
-                ref = tsa_mod.synchronous_component(ref, angle)
-            sig = derived(meas, ref)
-            s0_sig = {
-                i: derived(add_noise(x[i], snr, rc, gen_s0[i], **noise_kw), ref) for i in s0_levels
-            }
-            out = values[si, start : start + rc]
-            for j, name in enumerate(NOISY_SIGNALS):
-                rec = sig[name]
-                s0 = np.std(s0_sig[s0_index[name]][name], axis=-1, ddof=ddof)
-                sigma0[si, start : start + rc, j] = s0
-                row = out[:, j]
-                row[:, col["rms"]] = ind.rms(rec)
-                row[:, col["kurtosis"]] = ind.kurtosis(rec)
-                row[:, col["s_r"]] = ind.s_r(rec)
-                row[:, col["s_alpha"]] = ind.s_alpha(rec)
-                row[:, col["crest_factor"]] = ind.crest_factor(rec)
-                row[:, col["peak"]] = ind.peak(rec)
-                row[:, col["fgp"]], row[:, col["fgp1"]] = _fgp_pair(rec, s0, k)
-                if name in _DIFFERENCE_ROWS:
-                    d = (
-                        res.difference_signal(rec, **m1_kw, remove_mean=remove_mean)
-                        if name == "original"
-                        else rec
-                    )
-                    row[:, col["fm4"]] = ind.fm4(d)
-                    row[:, col["m6a"]] = ind.m6a(d)
-                    row[:, col["m8a"]] = ind.m8a(d)
-                if name in _NA4_ROWS:
-                    row[:, col["na4"]] = ind.na4(rec, run_axis=-2)
+            ref = add_noise(x[h_idx], snr, rc * rr, gen_ref, **noise_kw)
+            ref = reference(ref.reshape(rc, rr, n).mean(axis=1))
+            s0_records = {i: add_noise(x[i], snr, rc, gen_s0[i], **noise_kw) for i in s0_levels}
+            baseline = None
             if base is not None:
-                recs = np.stack(
+                baseline = np.stack(
                     [
                         add_noise(x[i], snr, rc, g, **noise_kw)
                         for i, g in zip(base, gen_base, strict=True)
                     ],
                     axis=1,
                 )
-                mean, std = ind.baseline_statistics(ind.fft_magnitude(recs), axis=1, ddof=ddof)
-                out[:, 0, col["frequency_fgp"]] = ind.frequency_domain_fgp(
-                    ind.fft_magnitude(meas), mean[:, None, :], std[:, None, :], k=k
-                )
+            part = slice(start, start + rc)
+            values[si, part], sigma0[si, part] = pipeline.values(
+                meas, ref, s0_records, baseline, exact=False
+            )
     settings = {
         "seed": int(seed),
         "realizations": n_real,
@@ -1060,6 +1336,8 @@ def earliest_detection_levels(
         if not 0 < alpha < 1:
             raise ValueError(f"false_alarm must lie in (0, 1), got {false_alarm!r}")
         tail = alpha / 2 if direction == "both" else alpha
+        from scipy import stats  # noqa: PLC0415 -- slow to import, only this branch needs it
+
         z = float(stats.norm.isf(tail))
         thr = threshold_mean_ksigma(healthy, z, direction=direction, axis=1)
     else:

@@ -79,7 +79,6 @@ from typing import Any
 
 import numpy as np
 import xarray as xr
-from scipy import stats
 
 from gearcrack import analysis as an
 from gearcrack import io, noise
@@ -338,6 +337,8 @@ def _thresholds(
             thr = noise.threshold_quantile(h, alpha, direction=direction, axis=1)
         else:
             tail = alpha / 2 if direction == "both" else alpha
+            from scipy import stats  # noqa: PLC0415 -- slow to import, only this branch needs it
+
             z = float(stats.norm.isf(tail))
             thr = noise.threshold_mean_ksigma(h, z, direction=direction, axis=1)
         lower[..., cols] = thr.lower

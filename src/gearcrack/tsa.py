@@ -45,7 +45,6 @@ from typing import Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import CubicSpline
 
 __all__ = [
     "TimeSynchronousAverage",
@@ -56,6 +55,7 @@ __all__ = [
     "time_synchronous_average",
     "tsa_difference",
     "tsa_residual",
+    "tsa_residual_and_difference",
     "whole_revolution_record",
 ]
 
@@ -115,7 +115,7 @@ def _positive(value: float, name: str) -> float:
     return out
 
 
-def _fourier_resample(x: FloatArray, n_out: int) -> FloatArray:
+def _fourier_resample(x: FloatArray, n_out: int, spectrum: np.ndarray | None = None) -> FloatArray:
     """Samples of the trigonometric interpolant of the periodic record ``x`` at ``n_out`` points.
 
     The record is one period of a periodic function; its Fourier series (with an even record's
@@ -123,9 +123,10 @@ def _fourier_resample(x: FloatArray, n_out: int) -> FloatArray:
     ``n_out`` equally spaced points of the same period.  Components above ``n_out / 2`` cycles
     per period are dropped (an ideal low-pass); for an even ``n_out`` the component at
     ``n_out / 2`` is sampled as it stands (its cosine part).  ``n_out == n`` returns ``x``.
+    ``spectrum`` is ``rfft(x)`` if the caller has it already.
     """
     n = x.shape[-1]
-    c = np.fft.rfft(x, axis=-1) / n
+    c = (np.fft.rfft(x, axis=-1) if spectrum is None else spectrum) / n
     if n % 2 == 0:
         c[..., -1] *= 0.5
     half = n_out // 2
@@ -270,6 +271,7 @@ def time_synchronous_average(
     samples_per_revolution: int,
     revolutions: int | None = None,
     method: Method = "fourier",
+    spectrum: ArrayLike | None = None,
 ) -> TimeSynchronousAverage:
     """Time synchronous average over whole shaft revolutions (Braun 1975; McFadden 1987).
 
@@ -309,6 +311,9 @@ def time_synchronous_average(
         revolutions available.
     method
         ``"fourier"``, ``"cubic"`` or ``"linear"``.
+    spectrum
+        ``numpy.fft.rfft(signal, axis=-1)`` if the caller has computed it already (Fourier
+        method only; saves that FFT, the result is the same).
 
     Returns
     -------
@@ -328,6 +333,15 @@ def time_synchronous_average(
     m = _count(samples_per_revolution, "samples_per_revolution", 2)
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
+    if spectrum is not None:
+        if method != "fourier":
+            raise ValueError("spectrum is only used with method='fourier'")
+        spectrum = np.asarray(spectrum)
+        if spectrum.shape != (*x.shape[:-1], n // 2 + 1):
+            raise ValueError(
+                f"spectrum must be the rfft of signal, shape {(*x.shape[:-1], n // 2 + 1)}, got "
+                f"{spectrum.shape}"
+            )
     grid = theta[0] + 2 * np.pi * np.arange(m) / m
     if method == "fourier":
         available = _whole_revolutions_uniform(theta)
@@ -349,12 +363,14 @@ def time_synchronous_average(
                 f"revolutions={used} exceeds the {available} whole revolutions in the record"
             )
     if method == "fourier":
-        resampled = _fourier_resample(x, available * m)[..., : used * m]
+        resampled = _fourier_resample(x, available * m, spectrum)[..., : used * m]
     else:
         targets = (grid[None, :] + 2 * np.pi * np.arange(used)[:, None]).ravel()
         # Round-off must not put the last grid angle past the last sample.
         targets = np.minimum(targets, theta[-1])
         if method == "cubic":
+            from scipy.interpolate import CubicSpline  # noqa: PLC0415 -- slow to import
+
             resampled = CubicSpline(theta, x, axis=-1)(targets)
         else:
             i = np.clip(np.searchsorted(theta, targets, side="right") - 1, 0, n - 2)
@@ -433,17 +449,24 @@ def removed_orders(
     return np.unique(np.concatenate(parts)).astype(np.intp)
 
 
-def _remove_orders(tsa: ArrayLike, orders: IntArray) -> FloatArray:
+def _remove_orders(tsa: ArrayLike, *orders: IntArray) -> list[FloatArray]:
+    """``tsa`` without each set of ``orders``, all from one FFT."""
     x = _as_signal(tsa, "tsa")
     m = x.shape[-1]
-    if orders.size and orders.max() > m // 2:
-        raise ValueError(
-            f"order {int(orders.max())} is above the highest order {m // 2} of an averaged "
-            f"revolution of {m} samples; reduce n_mesh_harmonics or raise samples_per_revolution"
-        )
+    for o in orders:
+        if o.size and o.max() > m // 2:
+            raise ValueError(
+                f"order {int(o.max())} is above the highest order {m // 2} of an averaged "
+                f"revolution of {m} samples; reduce n_mesh_harmonics or raise "
+                "samples_per_revolution"
+            )
     spectrum = np.fft.rfft(x, axis=-1)
-    spectrum[..., orders] = 0.0
-    return np.fft.irfft(spectrum, n=m, axis=-1)
+    out = []
+    for o in orders:
+        kept = spectrum.copy(order="K")  # the layout of the one-set result
+        kept[..., o] = 0.0
+        out.append(np.fft.irfft(kept, n=m, axis=-1))
+    return out
 
 
 def tsa_residual(
@@ -479,7 +502,7 @@ def tsa_residual(
     ValueError
         If a removed order exceeds the highest order ``M // 2`` of the revolution.
     """
-    return _remove_orders(tsa, removed_orders(n_mesh_harmonics, n_shaft_orders, teeth))
+    return _remove_orders(tsa, removed_orders(n_mesh_harmonics, n_shaft_orders, teeth))[0]
 
 
 def tsa_difference(
@@ -514,4 +537,38 @@ def tsa_difference(
         If a removed order exceeds the highest order ``M // 2`` of the revolution.
     """
     orders = removed_orders(n_mesh_harmonics, n_shaft_orders, teeth, sidebands=True)
-    return _remove_orders(tsa, orders)
+    return _remove_orders(tsa, orders)[0]
+
+
+def tsa_residual_and_difference(
+    tsa: ArrayLike, n_mesh_harmonics: int, n_shaft_orders: int, teeth: int
+) -> tuple[FloatArray, FloatArray]:
+    """:func:`tsa_residual` and :func:`tsa_difference` of the same revolution(s), from one FFT.
+
+    Parameters
+    ----------
+    tsa
+        Averaged revolution(s), angle on the last axis.
+    n_mesh_harmonics
+        Highest removed mesh harmonic ``k``.
+    n_shaft_orders
+        Highest removed shaft order.
+    teeth
+        Teeth of the gear on the averaged shaft.
+
+    Returns
+    -------
+    residual, difference : numpy.ndarray of float64
+        Equal to ``tsa_residual(tsa, ...)`` and ``tsa_difference(tsa, ...)``.
+
+    Raises
+    ------
+    ValueError
+        If a removed order exceeds the highest order ``M // 2`` of the revolution.
+    """
+    residual, difference = _remove_orders(
+        tsa,
+        removed_orders(n_mesh_harmonics, n_shaft_orders, teeth),
+        removed_orders(n_mesh_harmonics, n_shaft_orders, teeth, sidebands=True),
+    )
+    return residual, difference

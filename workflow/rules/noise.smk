@@ -16,7 +16,7 @@ rule noise:
         "results/{study}/benchmarks/noise.tsv"
     conda:
         "../envs/gearcrack.yaml"
-    threads: 2
+    threads: 1
     params:
         study="{study}",
         settings=stage_settings("noise"),
