@@ -10,7 +10,13 @@ from gearcrack import config
 from gearcrack.dynamics import (
     PeriodicStiffness,
     PropagatorTable,
+    _block_products,
+    _block_starts,
+    _states_at,
+    expm_batch,
     linear_system,
+    periodic_state,
+    propagate,
     simulate,
     simulate_ivp,
 )
@@ -214,3 +220,101 @@ def test_crack_adds_shaft_sidebands_and_once_per_revolution_impulses(
     residual = np.abs(y_c - y_h)
     peaks = [np.argmax(residual[i * 333 : (i + 1) * 333]) + i * 333 for i in range(3)]
     assert np.allclose(np.diff(peaks), 1e4 / 30, atol=2)
+
+
+def _augmented(system, k, length):
+    """The augmented matrices length (A(k), b) of the state (x, 1), one per (k, length)."""
+    size = system.size
+    aug = np.zeros((np.size(k), size + 1, size + 1))
+    aug[:, :size, :size] = system.a0 + np.reshape(k, (-1, 1, 1)) * system.a1
+    aug[:, :size, size] = system.b
+    return np.reshape(length, (-1, 1, 1)) * aug
+
+
+def test_batched_exponential_equals_scipy_per_matrix(model):
+    system = linear_system(model)
+    rng = np.random.default_rng(1)
+    lengths = np.concatenate([[0.0, 1e-12, 1e-9], rng.uniform(0, 1.6e-6, 60)])
+    ks = rng.uniform(0, 1.2e9, lengths.size)
+    gearbox = _augmented(system, ks, lengths)  # the stiff, badly scaled partial steps
+    scales = np.geomspace(1e-4, 20, 40)[:, None, None]
+    generic = scales * rng.standard_normal((40, 6, 6))
+    for stack in (gearbox, generic):
+        ours = expm_batch(stack)
+        for a, e in zip(stack, ours, strict=True):
+            reference = scipy.linalg.expm(a)
+            assert np.max(np.abs(e - reference)) <= 1e-12 * np.max(np.abs(reference))
+
+
+def _stable_propagators(rng, steps, size=6):
+    """Random one-step propagators of an augmented state (x, 1) with a contracting part."""
+    props = np.zeros((steps, size + 1, size + 1))
+    q, _ = np.linalg.qr(rng.standard_normal((steps, size, size)))
+    props[:, :size, :size] = 0.99 * q + 0.001 * rng.standard_normal((steps, size, size))
+    props[:, :size, size] = rng.standard_normal((steps, size))
+    props[:, size, size] = 1.0
+    return props
+
+
+@pytest.mark.parametrize("steps", [1, 2, 5, 146, 147, 1000])
+def test_block_products_equal_step_by_step_products(steps):
+    rng = np.random.default_rng(steps)
+    props = _stable_propagators(rng, steps)
+    x0 = rng.standard_normal(props.shape[1] - 1)
+    state, sequential = np.append(x0, 1.0), []
+    for p in props:
+        state = p @ state
+        sequential.append(state[:-1])
+    scale = np.max(np.abs(sequential))
+    np.testing.assert_allclose(propagate(props, x0), sequential, rtol=0, atol=1e-12 * scale)
+    # States before each step, as the periodic path picks them for the samples.
+    prefix = _block_products(props)
+    starts = _block_starts(prefix, np.append(x0, 1.0))
+    edges = rng.integers(0, steps, 50)
+    before = np.vstack([x0, sequential])[edges]
+    np.testing.assert_allclose(
+        _states_at(prefix, starts, edges)[:, :-1], before, rtol=0, atol=1e-12 * scale
+    )
+    monodromy = np.eye(props.shape[1])
+    for p in props:
+        monodromy = p @ monodromy
+    size = props.shape[1] - 1
+    fixed = np.linalg.solve(np.eye(size) - monodromy[:-1, :-1], monodromy[:-1, -1])
+    np.testing.assert_allclose(
+        periodic_state(props), fixed, rtol=0, atol=1e-12 * np.max(np.abs(fixed))
+    )
+
+
+def test_periodic_path_equals_the_step_by_step_reference(model, stiffness_rows):
+    """Simulate's vectorized periodic path against the plain algorithm.
+
+    Every grid state by a sequential product, each sample's partial step by scipy's expm, the
+    integrals pointwise.
+    """
+    system = linear_system(model)
+    k = _k(stiffness_rows, 1)
+    record = simulate(system, k, sample_rate=FS, samples=300)
+    steps = round(k.period * FS * 64)
+    step = k.period / steps
+    edges = np.arange(steps + 1) * step
+    k_max = 1.05 * float(np.max(k(np.linspace(0.0, k.period, 8193))))
+    props = PropagatorTable(system, step, k_max)(np.diff(k.integral(edges)) / step)
+    monodromy = np.eye(props.shape[1])
+    for p in props:
+        monodromy = p @ monodromy
+    size = system.size
+    x = [np.linalg.solve(np.eye(size) - monodromy[:-1, :-1], monodromy[:-1, -1])]
+    for p in props[:-1]:
+        x.append(p[:-1, :-1] @ x[-1] + p[:-1, -1])
+    phase = np.mod(record.time, k.period)
+    j = np.minimum((phase / step).astype(int), steps - 1)
+    lengths = phase - edges[j]
+    safe = np.where(lengths > 0, lengths, 1.0)
+    k_mean = np.where(lengths > 0, (k.integral(phase) - k.integral(edges[j])) / safe, 0.0)
+    reference = []
+    for state, p in zip(np.array(x)[j], _augmented(system, k_mean, lengths), strict=True):
+        e = scipy.linalg.expm(p)
+        reference.append(e[:-1, :-1] @ state + e[:-1, -1])
+    q, q_ref = system.displacements(record.states), system.displacements(np.array(reference))
+    vibration = np.std(q_ref, axis=0)
+    assert np.all(np.max(np.abs(q - q_ref), axis=0) < 1e-7 * vibration)

@@ -7,8 +7,12 @@ from gearcrack.fourier import (
     MeshSeries,
     ProductSeries,
     TrigSeries,
+    _HarmonicBasis,
+    _whole_cycles,
     fit_mesh_series,
     fit_product_series,
+    harmonic_design,
+    harmonic_sum,
     relative_rms_error,
 )
 from gearcrack.stiffness import Crack, mesh_stiffness
@@ -118,3 +122,63 @@ def test_grid_values_equal_pointwise_values(stiffness_rows):
     trig = TrigSeries.from_series(product, F1)
     grid = np.arange(4097) / 4096 / F1
     np.testing.assert_allclose(trig.grid_values(4096), trig(grid), rtol=1e-11)
+
+
+@pytest.mark.parametrize("count", [0, 1, 2, 7, 40, 841])
+def test_harmonic_sum_equals_the_direct_sum(count):
+    rng = np.random.default_rng(count)
+    coefficients = rng.standard_normal(count) + 1j * rng.standard_normal(count)
+    angle = rng.uniform(-50, 50, (3, 700))  # any shape, beyond one chunk of points
+    n = np.arange(1, count + 1)
+    direct = np.exp(1j * angle[..., None] * n) @ coefficients
+    np.testing.assert_allclose(
+        harmonic_sum(angle, coefficients), direct, rtol=0, atol=1e-11 * max(1, count)
+    )
+
+
+def test_series_values_equal_the_design_matrix_products(stiffness_rows):
+    t, k = stiffness_rows
+    product, _ = fit_product_series(t, k[1], FM, F1, 40, 80)
+    points = np.concatenate([t[::7], [0.1, 1.3]])  # also beyond one revolution
+    design = harmonic_design(points, FM, 40) @ product.mesh.coefficients
+    np.testing.assert_allclose(product.mesh(points), design, rtol=1e-12)
+    shaft = 1 + harmonic_design(points, F1, 80)[:, 1:] @ product.shaft
+    np.testing.assert_allclose(product.modulation(points), shaft, rtol=1e-12)
+    trig = TrigSeries.from_series(product, F1)
+    c = trig.coefficients
+    phases = np.exp(2j * np.pi * F1 * np.outer(points, np.arange(1, c.size)))
+    direct = c[0].real + 2 * (phases @ c[1:]).real
+    np.testing.assert_allclose(trig(points), direct, rtol=1e-11)
+
+
+def test_whole_cycles_detects_uniform_grids_over_whole_periods():
+    n = 3800
+    assert _whole_cycles(np.arange(n) / n / F1, F1) == 1
+    assert _whole_cycles(np.arange(n) / n / F1, FM) == N1
+    assert _whole_cycles(0.25 + np.arange(n) / n / F1, F1) == 1  # a shifted start
+    assert _whole_cycles(np.linspace(0, 1 / F1, n), F1) is None  # the end repeats the start
+    jittered = np.arange(n) / n / F1
+    jittered[5] += 1e-12
+    assert _whole_cycles(jittered, F1) is None
+    assert _whole_cycles(np.arange(n) / n / F1, 1.5 * F1) is None  # 1.5 periods
+
+
+@pytest.mark.parametrize("start", [0.0, 0.0123])
+@pytest.mark.parametrize(("frequency", "harmonics", "constant"), [(FM, 40, True), (F1, 80, False)])
+def test_fft_least_squares_equal_the_design_matrix_ones(
+    stiffness_rows, start, frequency, harmonics, constant
+):
+    """The FFT path of the fits (uniform samples, whole periods) against the explicit design."""
+    t, k = stiffness_rows
+    t = start + t
+    fast = _HarmonicBasis(t, frequency, harmonics, constant=constant)
+    direct = _HarmonicBasis(t, frequency, harmonics, constant=constant, fft=False)
+    assert fast.cycles is not None
+    assert direct.cycles is None
+    weight = 1 + 0.3 * np.cos(2 * np.pi * F1 * t) + 0.1 * np.sin(6 * np.pi * F1 * t)
+    for w in (None, weight):
+        x_fast, x_direct = fast.fit(w, k[1]), direct.fit(w, k[1])
+        np.testing.assert_allclose(x_fast, x_direct, rtol=0, atol=1e-11 * np.abs(x_direct).max())
+        np.testing.assert_allclose(
+            fast.values(x_direct), direct.values(x_direct), rtol=0, atol=1e-11 * k.max()
+        )

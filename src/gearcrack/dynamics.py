@@ -28,6 +28,7 @@ mesh stiffness: ``x' = (A0 + k_t(t) A1) x + b`` with the analytic Jacobian ``A0 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -309,14 +310,132 @@ class PropagatorTable:
         return np.tensordot(basis, self.coefficients, axes=(1, 0))
 
 
+def expm_batch(a: FloatArray) -> FloatArray:
+    """exp(a) of a stack of square matrices (n, m, m), vectorized over the stack.
+
+    Scaling and squaring with the degree-13 Pade approximant and the scaling of Al-Mohy and
+    Higham (2009, SIAM J. Matrix Anal. Appl. 31, 970), as :func:`scipy.linalg.expm`, which
+    loops over the stack in Python: the norms of the powers A^6, A^8 and A^10 bound the scaling
+    s, and the backward-error test on |A|^27 raises it where A is far from normal.  The degree
+    is always 13 (scipy lowers it for small norms, where both are accurate to rounding), so the
+    results equal scipy's up to rounding.
+    """
+    a = np.asarray(a, dtype=float)
+    eye = np.eye(a.shape[-1])
+    a2 = a @ a
+    a4 = a2 @ a2
+    a6 = a4 @ a2
+    d6 = _norm1(a6) ** (1 / 6)
+    d8 = _norm1(a4 @ a4) ** (1 / 8)
+    d10 = _norm1(a6 @ a4) ** (1 / 10)
+    eta = np.minimum(np.maximum(d6, d8), np.maximum(d8, d10))
+    tiny = np.finfo(float).tiny
+    s = np.maximum(np.ceil(np.log2(np.maximum(eta, tiny) / 4.25)), 0)
+    # Backward-error test (scipy's ell(A, 13)): || |A / 2^s|^27 ||_1 against ||A / 2^s||_1.
+    scaled_abs = np.abs(a) * 2.0 ** -s[:, None, None]
+    norm = _norm1(scaled_abs)
+    transposed = np.ascontiguousarray(np.swapaxes(scaled_abs, 1, 2))
+    spin = np.ones((*a.shape[:-1], 1))
+    for _ in range(27):
+        spin = transposed @ spin
+    ratio = np.max(spin[..., 0], axis=-1) / np.maximum(norm, tiny) / 1.2573361865339437e19
+    ell = np.ceil(np.log2(np.maximum(ratio, tiny)) / 26)
+    s = (s + np.where(norm > 0, np.maximum(ell, 0), 0)).astype(int)
+    factor = 2.0 ** -s[:, None, None]
+    a, a2, a4, a6 = a * factor, a2 * factor**2, a4 * factor**4, a6 * factor**6
+    b = _PADE13
+    u = a @ (
+        a6 @ (b[13] * a6 + b[11] * a4 + b[9] * a2) + b[7] * a6 + b[5] * a4 + b[3] * a2 + b[1] * eye
+    )
+    v = a6 @ (b[12] * a6 + b[10] * a4 + b[8] * a2) + b[6] * a6 + b[4] * a4 + b[2] * a2 + b[0] * eye
+    # (V - U)^-1 (V + U) = I + 2 U (V - U)^-1 (U and V commute), from the LU factors of the
+    # transpose as scipy does: pivoting on the rows of V - U would mix the large velocity rows
+    # into the small position rows, errors that the squarings then amplify a thousandfold.
+    result = eye + 2 * np.swapaxes(
+        np.linalg.solve(np.swapaxes(v - u, 1, 2), np.swapaxes(u, 1, 2)), 1, 2
+    )
+    # Square each s times: sorted by s, those still squaring are a leading slice.
+    order = np.argsort(-s, kind="stable")
+    s, result = s[order], result[order]
+    for squaring in range(int(s.max(initial=0))):
+        more = np.count_nonzero(s > squaring)
+        result[:more] = result[:more] @ result[:more]
+    out = np.empty_like(result)
+    out[order] = result
+    return out
+
+
+_PADE13 = (
+    64764752532480000.0,
+    32382376266240000.0,
+    7771770303897600.0,
+    1187353796428800.0,
+    129060195264000.0,
+    10559470521600.0,
+    670442572800.0,
+    33522128640.0,
+    1323241920.0,
+    40840800.0,
+    960960.0,
+    16380.0,
+    182.0,
+    1.0,
+)
+
+
+def _norm1(a: FloatArray) -> FloatArray:
+    """1-norms (largest absolute column sum) of a stack of matrices."""
+    return np.max(np.sum(np.abs(a), axis=-2), axis=-1)
+
+
+def _block_products(propagators: FloatArray) -> FloatArray:
+    """Running products of the one-step propagators within blocks of consecutive steps.
+
+    ``prefix[i, b] = P[b L + i] ... P[b L]`` for blocks of L = ceil(sqrt(n)) steps (the last
+    block padded with identities), shape (L, blocks, m, m).  A sequential product is one Python
+    iteration per step; this is about sqrt(n) batched products, and the chaining of the block
+    totals another sqrt(n) small ones.
+    """
+    n, m = propagators.shape[0], propagators.shape[1]
+    length = math.isqrt(max(n, 1) - 1) + 1
+    blocks = -(-n // length)
+    block, offset = np.divmod(np.arange(blocks * length), length)
+    steps = np.empty((length, blocks, m, m))  # steps[i, b] = P[b L + i]: contiguous in b
+    steps[offset[:n], block[:n]] = propagators
+    steps[offset[n:], block[n:]] = np.eye(m)
+    prefix = np.empty_like(steps)
+    prefix[0] = steps[0]
+    for i in range(1, length):
+        np.matmul(steps[i], prefix[i - 1], out=prefix[i])
+    return prefix
+
+
+def _block_starts(prefix: FloatArray, start: FloatArray) -> FloatArray:
+    """Augmented states at the start of each block and after the last, (blocks + 1, m)."""
+    out = np.empty((prefix.shape[1] + 1, start.size))
+    out[0] = start
+    for b, total in enumerate(prefix[-1]):
+        out[b + 1] = total @ out[b]
+    return out
+
+
+def _states_at(prefix: FloatArray, starts: FloatArray, edges: NDArray[np.int_]) -> FloatArray:
+    """Augmented states after ``edges`` steps (edge e: before step e), from the block starts."""
+    length = prefix.shape[0]
+    block, offset = np.divmod(edges, length)
+    out = starts[block].copy()
+    inside = offset > 0  # after ``offset`` steps into the block
+    rows = prefix[offset[inside] - 1, block[inside]]
+    out[inside] = np.einsum("nij,nj->ni", rows, starts[block[inside]])
+    return out
+
+
 def propagate(propagators: FloatArray, x0: FloatArray) -> FloatArray:
     """States after each step, (steps, size), starting from ``x0``."""
-    state = np.append(x0, 1.0)
-    out = np.empty((propagators.shape[0], x0.size))
-    for n, p in enumerate(propagators):
-        state = p @ state
-        out[n] = state[:-1]
-    return out
+    prefix = _block_products(propagators)
+    starts = _block_starts(prefix, np.append(x0, 1.0))
+    states = np.einsum("ibjk,bk->bij", prefix, starts[:-1])
+    return states.reshape(-1, starts.shape[1])[: propagators.shape[0], :-1]
 
 
 def periodic_state(propagators: FloatArray) -> FloatArray:
@@ -326,10 +445,15 @@ def periodic_state(propagators: FloatArray) -> FloatArray:
     k_t(t) is the unique periodic solution: x(T) = Phi x(0) + p = x(0), solved directly from the
     monodromy (the product of the one-step propagators over one period).
     """
-    monodromy = np.eye(propagators.shape[1])
-    for p in propagators:
-        monodromy = p @ monodromy
-    size = propagators.shape[1] - 1
+    return _periodic_start(_block_products(propagators))
+
+
+def _periodic_start(prefix: FloatArray) -> FloatArray:
+    """:func:`periodic_state` from the block products of :func:`_block_products`."""
+    monodromy = np.eye(prefix.shape[-1])
+    for total in prefix[-1]:
+        monodromy = total @ monodromy
+    size = prefix.shape[-1] - 1
     radius = float(np.max(np.abs(np.linalg.eigvals(monodromy[:-1, :-1]))))
     if radius >= 1:
         raise UnstableError(
@@ -366,7 +490,10 @@ def simulate(
     discard and one period is integrated, however long the record.  ``"settle"`` starts from
     the static equilibrium under the mean stiffness at t = -settling_time and integrates
     through the transient and the record.  Both use the exponential midpoint rule of
-    :class:`PropagatorTable` with steps of about 1 / (sample_rate steps_per_sample).
+    :class:`PropagatorTable` with steps of about 1 / (sample_rate steps_per_sample).  The
+    products over the steps run in blocks (:func:`propagate`), and the samples' partial steps
+    are one batched exponential (:func:`expm_batch`), so the cost is a few dozen vectorized
+    operations rather than a Python loop over the steps.
 
     Parameters
     ----------
@@ -375,7 +502,11 @@ def simulate(
         (:class:`PeriodicStiffness`, :class:`gearcrack.fourier.TrigSeries`).
     """
     period = stiffness.period
-    k_max = 1.05 * float(np.max(stiffness(np.linspace(0.0, period, 8193))))
+    if hasattr(stiffness, "grid_values"):  # a trigonometric series: exact values by one FFT
+        peak = np.max(stiffness.grid_values(8192))
+    else:
+        peak = np.max(stiffness(np.linspace(0.0, period, 8193)))
+    k_max = 1.05 * float(peak)
     times = np.arange(samples) / sample_rate
     if method == "settle":
         step = 1 / (sample_rate * steps_per_sample)
@@ -391,30 +522,41 @@ def simulate(
     steps = max(1, round(period * sample_rate * steps_per_sample))
     step = period / steps
     edges = np.arange(steps + 1) * step
-    props = PropagatorTable(system, step, k_max)(np.diff(stiffness.grid_integral(steps)) / step)
-    x0 = periodic_state(props)
-    grid_states = np.vstack([x0, propagate(props[:-1], x0)])  # at edges[:-1]
+    integral = stiffness.grid_integral(steps)
+    prefix = _block_products(PropagatorTable(system, step, k_max)(np.diff(integral) / step))
+    starts = _block_starts(prefix, np.append(_periodic_start(prefix), 1.0))
     phase = np.mod(times, period)
     j = np.minimum((phase / step).astype(int), steps - 1)
     partial = phase - edges[j]
-    return Record(times, partial_steps(system, stiffness, grid_states[j], edges[j], partial))
+    # Only the grid states that samples start from; the integral at the grid is known.
+    grid_states = _states_at(prefix, starts, j)[:, :-1]
+    safe = np.where(partial > 0, partial, 1.0)
+    k_mean = np.where(partial > 0, (stiffness.integral(phase) - integral[j]) / safe, 0.0)
+    return Record(times, _exponential_steps(system, grid_states, partial, k_mean))
 
 
 def partial_steps(
     system: LinearSystem, stiffness, states: FloatArray, starts: FloatArray, lengths: FloatArray
 ) -> FloatArray:
     """Advance each state from ``starts`` by ``lengths`` (one exponential midpoint step each)."""
-    size = system.size
     safe = np.where(lengths > 0, lengths, 1.0)
     k_mean = np.where(
         lengths > 0,
         (stiffness.integral(starts + lengths) - stiffness.integral(starts)) / safe,
         0.0,
     )
+    return _exponential_steps(system, states, lengths, k_mean)
+
+
+def _exponential_steps(
+    system: LinearSystem, states: FloatArray, lengths: FloatArray, k_mean: FloatArray
+) -> FloatArray:
+    """One exponential midpoint step of each length with its mean stiffness, from each state."""
+    size = system.size
     aug = np.zeros((lengths.size, size + 1, size + 1))
     aug[:, :size, :size] = system.a0 + k_mean[:, None, None] * system.a1
     aug[:, :size, size] = system.b
-    props = scipy.linalg.expm(lengths[:, None, None] * aug)
+    props = expm_batch(lengths[:, None, None] * aug)
     return np.einsum("nij,nj->ni", props[:, :size, :size], states) + props[:, :size, size]
 
 

@@ -16,10 +16,18 @@ directions (the mesh harmonics are shaft harmonics too, so the product form is a
 degenerate), which change the fitted curve little: a trust-region solver (MATLAB's
 ``lsqcurvefit``, which the thesis used, or scipy's ``least_squares``) reaches 2.07 % after
 100 evaluations and 200 times the cost.  Plain Gauss-Newton diverges for the same reason.
+
+Cost.  The stiffness is sampled uniformly over one revolution, a whole number of periods of
+both frequencies, so the fits take their sums over the samples from FFTs: the Gram matrix of
+products of harmonics is Toeplitz-plus-Hankel in the sums sum_j w_j^2 exp(i m phi_j)
+(product-to-sum formulas), O(n log n + R^2) instead of O(n R^2).  Series are evaluated at
+arbitrary times by baby-step giant-step (about 2 sqrt(H) complex exponentials per point, not H).
+Both equal the direct sums up to rounding.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +41,48 @@ def harmonic_design(t: FloatArray, fundamental: float, harmonics: int) -> FloatA
     """Columns [1/2, cos(2 pi r f t) for r = 1..R, sin(2 pi r f t) for r = 1..R], (n, 2R + 1)."""
     phase = 2 * np.pi * fundamental * np.asarray(t)[:, None] * np.arange(1, harmonics + 1)
     return np.hstack([np.full((phase.shape[0], 1), 0.5), np.cos(phase), np.sin(phase)])
+
+
+def harmonic_sum(angle: FloatArray, coefficients: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """sum_{n=1}^{H} C_n exp(i n angle) at each ``angle`` [rad], ``coefficients = [C_1..C_H]``.
+
+    Baby-step giant-step: with n = p B + q (q = 1..B, B about sqrt(H)),
+    exp(i n angle) = exp(i p B angle) exp(i q angle), so each point costs about 2 sqrt(H)
+    complex exponentials and the sum is one small matrix product; equal to the direct sum up
+    to rounding.
+    """
+    angle = np.asarray(angle, dtype=float)
+    flat = angle.ravel()
+    count = coefficients.size
+    out = np.zeros(flat.size, dtype=complex)
+    if count == 0:
+        return out.reshape(angle.shape)
+    baby = math.isqrt(count - 1) + 1  # ceil(sqrt(H))
+    giant = -(-count // baby)
+    table = np.zeros(giant * baby, dtype=complex)
+    table[:count] = coefficients
+    table = table.reshape(giant, baby).T  # table[q - 1, p] = C_{p B + q}
+    small = np.arange(1, baby + 1)
+    large = baby * np.arange(giant)
+    for start in range(0, flat.size, 4096):  # bounded memory: 4096 x 2 sqrt(H) at a time
+        a = flat[start : start + 4096, None]
+        inner = np.exp(1j * (a * small)) @ table  # (points, giant)
+        out[start : start + 4096] = np.sum(inner * np.exp(1j * (a * large)), axis=1)
+    return out.reshape(angle.shape)
+
+
+def _series_terms(coefficients: FloatArray, constant: bool) -> NDArray[np.complex128]:
+    """[a0, a_1..a_R, b_1..b_R] (or [a_1..a_R, b_1..b_R]) -> C_0, C_r = a_r - i b_r.
+
+    So that the series a0/2 + sum_r [a_r cos + b_r sin] is Re sum_r C_r exp(i r phi).
+    """
+    start = int(constant)
+    harmonics = (coefficients.size - start) // 2
+    cos, sin = coefficients[start : start + harmonics], coefficients[start + harmonics :]
+    terms = np.empty(harmonics + 1, dtype=complex)
+    terms[0] = coefficients[0] / 2 if constant else 0.0
+    terms[1:] = cos - 1j * sin
+    return terms
 
 
 @dataclass(frozen=True)
@@ -49,7 +99,9 @@ class MeshSeries:
 
     def __call__(self, t: FloatArray) -> FloatArray:
         """k(t) [N/m]."""
-        return harmonic_design(t, self.mesh_frequency, self.harmonics) @ self.coefficients
+        terms = _series_terms(self.coefficients, constant=True)
+        angle = 2 * np.pi * self.mesh_frequency * np.asarray(t, dtype=float)
+        return terms[0].real + harmonic_sum(angle, terms[1:]).real
 
 
 @dataclass(frozen=True)
@@ -67,9 +119,9 @@ class ProductSeries:
 
     def modulation(self, t: FloatArray) -> FloatArray:
         """The shaft factor 1 + sum_l [c_l cos + d_l sin]."""
-        return 1 + harmonic_design(t, self.shaft_frequency, self.shaft_harmonics)[:, 1:] @ (
-            self.shaft
-        )
+        terms = _series_terms(self.shaft, constant=False)
+        angle = 2 * np.pi * self.shaft_frequency * np.asarray(t, dtype=float)
+        return 1 + harmonic_sum(angle, terms[1:]).real
 
     def __call__(self, t: FloatArray) -> FloatArray:
         """k(t) [N/m]."""
@@ -78,8 +130,7 @@ class ProductSeries:
 
 def fit_mesh_series(t: FloatArray, k: FloatArray, mesh_frequency: float, harmonics: int):
     """Least-squares fit of eq 4.8 to samples ``k`` at times ``t``."""
-    design = harmonic_design(t, mesh_frequency, harmonics)
-    coefficients, *_ = np.linalg.lstsq(design, k, rcond=None)
+    coefficients = _HarmonicBasis(t, mesh_frequency, harmonics).fit(None, k)
     return MeshSeries(coefficients, mesh_frequency)
 
 
@@ -108,17 +159,18 @@ def fit_product_series(
     for the mesh coefficients (a, b) with the shaft factor fixed; the error cannot increase.
     Sweeps stop when one lowers the relative RMS error by less than ``tolerance`` (relative).
     """
-    mesh_basis = harmonic_design(t, mesh_frequency, mesh_harmonics)
-    shaft_basis = harmonic_design(t, shaft_frequency, shaft_harmonics)[:, 1:]
-    mesh_coef = _weighted_lstsq(mesh_basis, np.ones_like(k), k)
-    shaft_coef = np.zeros(shaft_basis.shape[1])
-    errors = [relative_rms_error(k, mesh_basis @ mesh_coef)]
+    mesh_basis = _HarmonicBasis(t, mesh_frequency, mesh_harmonics)
+    shaft_basis = _HarmonicBasis(t, shaft_frequency, shaft_harmonics, constant=False)
+    mesh_coef = mesh_basis.fit(np.ones_like(k), k)
+    shaft_coef = np.zeros(2 * shaft_harmonics)
+    mesh_part = mesh_basis.values(mesh_coef)
+    errors = [relative_rms_error(k, mesh_part)]
     for _ in range(max_sweeps):
-        mesh_part = mesh_basis @ mesh_coef
-        shaft_coef = _weighted_lstsq(shaft_basis, mesh_part, k - mesh_part)
-        modulation = 1 + shaft_basis @ shaft_coef
-        mesh_coef = _weighted_lstsq(mesh_basis, modulation, k)
-        errors.append(relative_rms_error(k, modulation * (mesh_basis @ mesh_coef)))
+        shaft_coef = shaft_basis.fit(mesh_part, k - mesh_part)
+        modulation = 1 + shaft_basis.values(shaft_coef)
+        mesh_coef = mesh_basis.fit(modulation, k)
+        mesh_part = mesh_basis.values(mesh_coef)
+        errors.append(relative_rms_error(k, modulation * mesh_part))
         if errors[-2] - errors[-1] <= tolerance * errors[-2]:
             break
     series = ProductSeries(MeshSeries(mesh_coef, mesh_frequency), shaft_coef, shaft_frequency)
@@ -129,6 +181,96 @@ def _weighted_lstsq(basis: FloatArray, weight: FloatArray, target: FloatArray) -
     """argmin_x ||weight (basis x) - target|| by the normal equations (well conditioned)."""
     design = weight[:, None] * basis
     return solve(design.T @ design, design.T @ target, assume_a="pos")
+
+
+def _whole_cycles(t: FloatArray, frequency: float) -> int | None:
+    """Whole periods c spanned if ``t_j = t_0 + j c / (n f)`` to rounding, else None."""
+    n = t.size
+    if n < 2:
+        return None
+    cycles = round((t[1] - t[0]) * n * frequency)
+    if cycles < 1:
+        return None
+    ideal = t[0] + np.arange(n) * (cycles / (n * frequency))
+    # A few ulps: the FFT sums then differ from the direct ones by rounding only.
+    if np.max(np.abs(t - ideal)) > 4 * np.finfo(float).eps * np.max(np.abs(t)):
+        return None
+    return cycles
+
+
+class _HarmonicBasis:
+    """The columns of :func:`harmonic_design` (without the constant unless ``constant``).
+
+    What the fits need of them: weighted least squares (:meth:`fit`) and the series' values at
+    the samples (:meth:`values`).  On samples spaced uniformly over whole periods of
+    ``frequency`` both come from FFTs (see the module docstring); otherwise from the explicit
+    design matrix.
+    """
+
+    def __init__(
+        self,
+        t: FloatArray,
+        frequency: float,
+        harmonics: int,
+        *,
+        constant: bool = True,
+        fft: bool = True,
+    ):
+        t = np.asarray(t, dtype=float)
+        self.harmonics = harmonics
+        self.constant = constant
+        self.size = t.size
+        self.cycles = _whole_cycles(t, frequency) if fft else None
+        if self.cycles is None:
+            design = harmonic_design(t, frequency, harmonics)
+            self._design = design if constant else design[:, 1:]
+            return
+        m = np.arange(2 * harmonics + 1)
+        self._bins = m * self.cycles % t.size  # exp(i m phi_j) = shift_m exp(2 pi i bin_m j / n)
+        self._shift = np.exp(1j * m * (2 * np.pi * frequency * t[0]))
+
+    def _sums(self, values: FloatArray, top: int) -> NDArray[np.complex128]:
+        """sum_j values_j exp(i m phi_j) for m = 0..top (real ``values``)."""
+        return self._shift[: top + 1] * np.conj(np.fft.fft(values)[self._bins[: top + 1]])
+
+    def fit(self, weight: FloatArray | None, target: FloatArray) -> FloatArray:
+        """argmin_x ||weight (basis x) - target||; ``weight=None``: unweighted, by ``lstsq``."""
+        if self.cycles is None:
+            if weight is None:
+                return np.linalg.lstsq(self._design, target, rcond=None)[0]
+            return _weighted_lstsq(self._design, weight, target)
+        if weight is None:
+            weight = np.ones_like(target)
+        r = self.harmonics
+        moments = self._sums(weight**2, 2 * r)
+        re, im = moments.real, moments.imag
+        rhs = self._sums(weight * target, r)
+        p = np.arange(1, r + 1)
+        diff, total = np.abs(p[:, None] - p), p[:, None] + p
+        # Product to sum: cos p cos q = [cos(p-q) + cos(p+q)] / 2, and so on.
+        gram = np.empty((2 * r + 1, 2 * r + 1))
+        gram[1 : r + 1, 1 : r + 1] = (re[diff] + re[total]) / 2
+        gram[r + 1 :, r + 1 :] = (re[diff] - re[total]) / 2
+        cos_sin = (im[total] + np.sign(p - p[:, None]) * im[diff]) / 2
+        gram[1 : r + 1, r + 1 :] = cos_sin
+        gram[r + 1 :, 1 : r + 1] = cos_sin.T
+        gram[0, 0] = re[0] / 4  # the constant column is 1/2
+        gram[0, 1 : r + 1] = gram[1 : r + 1, 0] = re[p] / 2
+        gram[0, r + 1 :] = gram[r + 1 :, 0] = im[p] / 2
+        vector = np.concatenate([[rhs[0].real / 2], rhs.real[1:], rhs.imag[1:]])
+        if not self.constant:
+            gram, vector = gram[1:, 1:], vector[1:]
+        return solve(gram, vector, assume_a="pos")
+
+    def values(self, coefficients: FloatArray) -> FloatArray:
+        """The series at the samples (``basis @ coefficients``)."""
+        if self.cycles is None:
+            return self._design @ coefficients
+        terms = _series_terms(coefficients, self.constant)
+        spectrum = np.zeros(self.size, dtype=complex)
+        bins = self._bins[: terms.size]
+        np.add.at(spectrum, bins, terms * self._shift[: terms.size])
+        return (np.fft.ifft(spectrum) * self.size).real
 
 
 def relative_rms_error(k: FloatArray, fitted: FloatArray) -> float:
@@ -213,15 +355,8 @@ class TrigSeries:
         return out
 
     def _evaluate(self, t: FloatArray, coefficients) -> FloatArray:
-        t = np.asarray(t, dtype=float)
-        flat = t.ravel()
-        result = np.empty(flat.size)
-        for start in range(0, flat.size, 1024):  # bounded memory: 1024 x H at a time
-            phases = np.exp(1j * np.outer(flat[start : start + 1024], self._omega))
-            result[start : start + 1024] = (
-                coefficients[0].real + 2 * (phases[:, 1:] @ coefficients[1:]).real
-            )
-        return result.reshape(t.shape)
+        angle = 2 * np.pi / self.period * np.asarray(t, dtype=float)
+        return coefficients[0].real + 2 * harmonic_sum(angle, coefficients[1:]).real
 
 
 def _two_sided(one_sided: NDArray[np.complex128]) -> NDArray[np.complex128]:
