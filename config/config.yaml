@@ -55,7 +55,9 @@ study_settings:
       # scipy's BDF algorithm batched over a job's levels (gearcrack.bdf).
       method: periodic
       steps_per_sample: 64  # exponential-midpoint steps per output sample (converged 5e-4)
-      levels_per_job: 12  # crack levels per simulation job: 6 jobs for the 72 levels
+      # Crack levels per simulation job: two jobs for the 72 levels, one per core (a job
+      # starts in ~1.5 s, a level costs ~0.06 s; bdf_absolute solves a job's levels together).
+      levels_per_job: 36
       settling_time_s: 0.2  # used by settle and bdf
       rtol: 1.0e-8  # used by bdf
       atol: 1.0e-14  # used by bdf [m, rad, m/s, rad/s alike]
@@ -122,9 +124,6 @@ study_settings:
       rtol: 1.0e-3  # ode15s default RelTol
       atol: 1.0e-6  # ode15s default AbsTol
       settling_time_s: 0
-      # bdf_absolute solves a job's levels together (one BDF state per level), so its cost
-      # per job grows slowly with their number: two jobs, one per core.
-      levels_per_job: 36
     record: *thesis_record
     analysis: *thesis_analysis
     noise: *thesis_noise

@@ -10,6 +10,7 @@ from matplotlib.figure import Figure
 
 from gearcrack.fourier import fit_mesh_series, fit_product_series
 from gearcrack.plotting import _common
+from tests.test_plotting_common import figure_job, in_process
 
 F1, FM, FS, N1 = 30.0, 570.0, 10000.0, 19
 LEVELS = np.array([0.0, 9.5, 28.5, 41.0, 52.0, 61.0, 70.0, 78.5])
@@ -126,6 +127,12 @@ def test_figure_builds_with_labelled_axes(name, datasets):
             assert ax.get_title() or fig.get_suptitle(), f"{name}: untitled panel"
     finally:
         plt.close(fig)
+
+
+def test_figure_job_draws_the_in_memory_figure(datasets, tmp_path):
+    # Figure 4.3 reads three datasets, one with string coordinates (the series' terms).
+    inputs = {stage: datasets[stage] for stage in FIGURES["fig_4_3"]}
+    assert figure_job("fig_4_3", inputs, tmp_path) == in_process("fig_4_3", inputs, tmp_path)
 
 
 def test_stacked_panels_state_the_selected_levels(datasets):

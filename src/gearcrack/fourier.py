@@ -32,7 +32,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import solve
 
 FloatArray = NDArray[np.float64]
 
@@ -179,6 +178,8 @@ def fit_product_series(
 
 def _weighted_lstsq(basis: FloatArray, weight: FloatArray, target: FloatArray) -> FloatArray:
     """argmin_x ||weight (basis x) - target|| by the normal equations (well conditioned)."""
+    from scipy.linalg import solve  # noqa: PLC0415 (figure jobs import this module, not fits)
+
     design = weight[:, None] * basis
     return solve(design.T @ design, design.T @ target, assume_a="pos")
 
@@ -260,6 +261,8 @@ class _HarmonicBasis:
         vector = np.concatenate([[rhs[0].real / 2], rhs.real[1:], rhs.imag[1:]])
         if not self.constant:
             gram, vector = gram[1:, 1:], vector[1:]
+        from scipy.linalg import solve  # noqa: PLC0415 (figure jobs import this module, not fits)
+
         return solve(gram, vector, assume_a="pos")
 
     def values(self, coefficients: FloatArray) -> FloatArray:

@@ -1,21 +1,38 @@
 """Render one figure: ``gearcrack.plotting.<fig>.make_figure(**datasets)`` -> PNG.
 
 Run by Snakemake (rule ``figure``); the datasets are the rule's named NetCDF inputs.
+
+A figure job is a short process whose time goes mostly to start-up, so it skips work whose
+result it never uses (the PNG does not change):
+
+- the cyclic garbage collector: the imports create some 200 000 objects, which it would scan
+  again and again, and the process ends long before its garbage matters; ``gc.freeze`` at the
+  end spares the collection that Python runs over every object at exit (together ~0.2 s);
+- reading variables the figure does not use: the files are opened lazily, and xarray reads a
+  variable (or just the selected slice) when the figure first uses it, e.g. not the 15 MB of
+  noisy indicator values in ``noise.nc`` for the noise figures that only need the summaries.
 """
 
-import importlib
-import sys
+import gc
 
-import xarray as xr
+gc.disable()
 
-from gearcrack import io
+import importlib  # noqa: E402
+import sys  # noqa: E402
+from contextlib import ExitStack  # noqa: E402
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: F821, SIM115
+import xarray as xr  # noqa: E402
 
-module = importlib.import_module(f"gearcrack.plotting.{snakemake.params.figure}")  # noqa: F821
-datasets = {
-    name: xr.load_dataset(path, engine="netcdf4")
-    for name, path in snakemake.input.items()  # noqa: F821
-    if name not in ("code", "shared")
-}
-io.save_figure(module.make_figure(**datasets), snakemake.output[0])  # noqa: F821
+from gearcrack import io  # noqa: E402
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
+
+module = importlib.import_module(f"gearcrack.plotting.{snakemake.params.figure}")
+with ExitStack() as files:
+    datasets = {
+        name: files.enter_context(xr.open_dataset(path, engine="netcdf4"))
+        for name, path in snakemake.input.items()
+        if name not in ("code", "shared")
+    }
+    io.save_figure(module.make_figure(**datasets), snakemake.output[0])
+gc.freeze()
