@@ -37,6 +37,9 @@ def make_figure(indicators: xr.Dataset) -> Figure:
         ylabel="|X(f)| [m]",
         title=f"(a) spectra of the {levels.size} baseline datasets (DC bin not shown)",
         xlim=(0, freq[-1] + freq[1]),
+        # Some bins of the healthy spectrum cancel to ~1e-10 of the peak, where their value
+        # is rounding; a floor tied to the peak keeps the axis independent of it.
+        ylim=(1e-9 * mag[:, 1:].max(), None),
     )
     top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), title="crack level")
     mean = mag[:, peak].mean()
