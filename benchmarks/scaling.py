@@ -26,7 +26,6 @@ from gearcrack.stiffness import mesh_stiffness
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = [(10, 0.1), (100, 0.1), (1000, 0.1), (10, 1.0), (100, 1.0)]
-CHUNK = 12
 
 
 def run_case(levels: int, duration: float) -> dict:
@@ -49,9 +48,10 @@ def run_case(levels: int, duration: float) -> dict:
     )
     model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
     record = {**settings["record"], "duration_s": duration}
+    chunk_size = settings["dynamics"]["levels_per_job"]  # one workflow job's levels
     with tempfile.TemporaryDirectory() as tmp:
         paths = []
-        for first in range(0, levels, CHUNK):
+        for first in range(0, levels, chunk_size):
             chunk = [
                 simulate_level(
                     model,
@@ -64,7 +64,7 @@ def run_case(levels: int, duration: float) -> dict:
                     fourier_settings=settings["fourier"],
                     record=record,
                 ).expand_dims(crack_level=[float(i)])
-                for i in range(first, min(first + CHUNK, levels))
+                for i in range(first, min(first + chunk_size, levels))
             ]
             path = Path(tmp) / f"{first:05d}.nc"
             io.write_netcdf(xr.concat(chunk, dim="crack_level"), path)

@@ -17,6 +17,8 @@ rule figure:
         ),
     log:
         "results/{study}/logs/{fig}.log",
+    benchmark:
+        "results/{study}/benchmarks/figure/{fig}.tsv"
     conda:
         "../envs/gearcrack.yaml"
     params:
