@@ -430,7 +430,9 @@ def write_markdown(rows: list[dict[str, Any]], path: str | Path, study: str) -> 
         f"{passed} of {len(rows)} reported numbers reproduced within tolerance."
         + (
             f" Companion study `{columns[7]}` (the thesis's solver emulated): "
-            f"{sum(row[columns[8]] == 'pass' for row in rows)} of {len(rows)}."
+            f"{sum(row[columns[8]] == 'pass' for row in rows)} of {len(rows)}; its solver"
+            " error exceeds the vibration and changes with rounding, so its single readings"
+            " are samples of solver artefacts (README, 'How the simulation is solved')."
             if len(columns) > 7
             else ""
         ),
