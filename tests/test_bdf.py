@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from scipy.integrate import BDF, solve_ivp
 
 from gearcrack import config, dynamics, fourier
 from gearcrack.bdf import TabulatedStiffness, solve_batched_bdf
@@ -28,13 +28,13 @@ def _oscillator_tables(members: int) -> TabulatedStiffness:
     return TabulatedStiffness(np.stack(rows), PERIOD)
 
 
-def _scipy(stiffness, member, x0, rtol, atol):
+def _scipy(stiffness, member, x0, rtol, atol, t0=0.0):
     def k_at(t):
         return stiffness(np.array([t]), np.array([member]))[0]
 
     solution = solve_ivp(
         lambda t, x: A0 @ x + k_at(t) * (A1 @ x) + FORCING,
-        (T_EVAL[0], T_EVAL[-1]),
+        (t0, T_EVAL[-1]),
         x0,
         method="BDF",
         t_eval=T_EVAL,
@@ -56,6 +56,63 @@ def test_batched_solver_reproduces_scipys_bdf(rtol, atol):
     ours = solve_batched_bdf(A0, A1, FORCING, stiffness, x0, 0.0, T_EVAL, rtol=rtol, atol=atol)
     for member in range(3):
         theirs = _scipy(stiffness, member, x0[member], rtol, atol)
+        assert np.max(np.abs(ours[member] - theirs)) < 1e-11 * np.max(np.abs(theirs))
+
+
+def test_stiff_switching_problem_takes_scipys_decisions():
+    # k jumps between two levels 1000 x apart: the stale Jacobian fails Newton at the jumps,
+    # so Jacobian refreshes, halved steps and error rejections all occur.  Same algorithm:
+    # the same counts of f and J evaluations, factorizations and steps, and the same output.
+    t = np.arange(4097) * PERIOD / 4096
+    switch = [(1e3, 1e6, 0.02), (1e4, 3e6, 0.05), (1e2, 1e5, 0.01)]
+    rows = [
+        lo + (hi - lo) * (1 + np.tanh(np.sin(2 * np.pi * t / PERIOD) / w)) / 2
+        for lo, hi, w in switch
+    ]
+    stiffness = TabulatedStiffness(np.stack(rows), PERIOD)
+    a0 = np.array([[0.0, 1.0], [0.0, -20.0]])
+    x0 = np.array([[0.01, 0.0], [0.0, 1.0], [0.02, -1.0]])
+    t_eval = np.linspace(0.0, 0.03, 301)
+    counts = {}
+    ours = solve_batched_bdf(
+        a0, A1, FORCING, stiffness, x0, 0.0, t_eval, rtol=1e-3, atol=1e-6, counts=counts
+    )
+    for member in range(3):
+
+        def k_at(time, member=member):
+            return stiffness(np.array([time]), np.array([member]))[0]
+
+        solver = BDF(
+            lambda time, x, k_at=k_at: a0 @ x + k_at(time) * (A1 @ x) + FORCING,
+            0.0,
+            x0[member],
+            t_eval[-1],
+            rtol=1e-3,
+            atol=1e-6,
+            jac=lambda time, _x, k_at=k_at: a0 + k_at(time) * A1,
+        )
+        steps, values = 0, []
+        while solver.status == "running":
+            solver.step()
+            steps += 1
+            done = t_eval[(t_eval > solver.t_old) & (t_eval <= solver.t)]
+            values += list(solver.dense_output()(done).T) if done.size else []
+        theirs = [solver.nfev, solver.njev, solver.nlu, steps]
+        assert [counts[key][member] for key in ("nfev", "njev", "nlu", "steps")] == theirs
+        assert solver.njev > 3  # the Jacobian was refreshed
+        # This stiff problem amplifies rounding: scipy's own output moves by up to 4e-6 of
+        # its maximum when x0 changes by 1e-15 relative.
+        theirs = np.vstack([x0[member], values])
+        assert np.max(np.abs(ours[member] - theirs)) < 1e-4 * np.max(np.abs(theirs))
+
+
+def test_integration_may_start_before_the_first_output():
+    # A settling time: integrate from t0 < 0, record from 0.
+    stiffness = _oscillator_tables(2)
+    x0 = np.array([[0.01, 0.0], [0.0, 1.0]])
+    ours = solve_batched_bdf(A0, A1, FORCING, stiffness, x0, -0.013, T_EVAL, rtol=1e-3, atol=1e-6)
+    for member in range(2):
+        theirs = _scipy(stiffness, member, x0[member], 1e-3, 1e-6, t0=-0.013)
         assert np.max(np.abs(ours[member] - theirs)) < 1e-11 * np.max(np.abs(theirs))
 
 

@@ -147,6 +147,7 @@ def solve_batched_bdf(
     *,
     rtol: float,
     atol: float,
+    counts: dict[str, NDArray[np.intp]] | None = None,
 ) -> FloatArray:
     """Integrate ``x_b' = (A0 + k_b(t) A1) x_b + g`` for every member b from ``t0``.
 
@@ -171,6 +172,10 @@ def solve_batched_bdf(
         Increasing output times in ``[t0, t_eval[-1]]``; the last is the end of integration.
     rtol, atol : float
         Relative and absolute tolerances, as in ``solve_ivp``.
+    counts : dict, optional
+        If given, filled with scipy's solver statistics per member: ``nfev`` (right-hand
+        side evaluations), ``njev`` (Jacobian evaluations), ``nlu`` (factorizations of the
+        iteration matrix) and ``steps`` (accepted steps).
 
     Returns
     -------
@@ -208,15 +213,20 @@ def solve_batched_bdf(
         fresh_jac=np.zeros(size, dtype=bool),  # was J evaluated during the current step?
         next_output=np.zeros(size, dtype=np.intp),
     )
+    tally = {name: np.zeros(size, dtype=np.intp) for name in ("nfev", "njev", "nlu", "steps")}
+    tally["nfev"] += 2  # f(t0, x0) and the initial step's trial evaluation
+    tally["njev"] += 1  # J(t0, x0)
     output = np.empty((size, t_eval.size, n))
     # Divisions by zero and infinities are part of scipy's control logic (a zero error norm
     # gives an infinite step factor, capped), and a non-finite Newton update is detected.
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol)
+        _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol, tally)
+    if counts is not None:
+        counts.update(tally)
     return output
 
 
-def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol):
+def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton_tol, tally):
     """The step loop of :func:`solve_batched_bdf`: one step attempt per member per pass."""
     identity = np.eye(forcing.size)
     # scipy rejects steps below 10 ulp(t); below this bound we check exactly.
@@ -246,14 +256,18 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
         if stale.any():
             s.inverse[stale] = np.linalg.inv(identity - c[stale, None, None] * s.jac[stale])
             s.factored[stale] = True
+            tally["nlu"][s.ids[stale]] += 1
         converged, iterations, d = _newton(
             system, forcing, x_predict, c, psi, s.inverse, scale, newton_tol
         )
+        tally["nfev"][s.ids] += iterations
         # scipy refreshes the Jacobian once per step, then gives up on this step size.
         retry = ~converged & ~s.fresh_jac
         if retry.any():
             s.jac[retry] = system[retry]
             s.fresh_jac[retry] = True
+            tally["njev"][s.ids[retry]] += 1
+            tally["nlu"][s.ids[retry]] += 1
             s.inverse[retry] = np.linalg.inv(identity - c[retry, None, None] * system[retry])
             again = _newton(
                 system[retry],
@@ -266,6 +280,7 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
                 newton_tol,
             )
             converged[retry], iterations[retry], d[retry] = again
+            tally["nfev"][s.ids[retry]] += iterations[retry]
 
         failed = ~converged
         if failed.any():
@@ -293,6 +308,7 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
         elif not accepted.any():
             continue
         s.t[accepted] = t_new[accepted]
+        tally["steps"][s.ids[accepted]] += 1
         s.fresh_jac[accepted] = False
         _accept(s, accepted, d[accepted], scale[accepted], error_norm[accepted], safety[accepted])
         _dense_output(output, t_eval, s, accepted)
