@@ -146,6 +146,7 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
 
 
 def main() -> int:
+    load_at_start = os.getloadavg()[0]
     workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
     study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis"]
     settings = study.settings
@@ -199,7 +200,8 @@ def main() -> int:
     results["scaling"] = scaling.main()
     results["conditions"] = {
         "cpu_count": os.cpu_count(),
-        "load_average_1min": os.getloadavg()[0],
+        "load_average_1min_at_start": load_at_start,
+        "load_average_1min_at_end": os.getloadavg()[0],
         "bdf_rtol": RTOL,
         "bdf_atol": ATOL,
         "bdf_settling_time_s": SETTLING,
