@@ -17,7 +17,8 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 params = snakemake.params
 settings = noise_study.resolve_settings(params.noise)
 provenance = io.provenance(params.settings, params.study)
-signals = xr.load_dataset(snakemake.input.signals, engine="netcdf4")
+# Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
+signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
 dataset = noise_study.noise_dataset(
     signals, settings, params.analysis, workers=max(1, snakemake.threads)
 )
