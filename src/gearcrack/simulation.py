@@ -1,7 +1,8 @@
 """One crack level end to end: stiffness row -> k_t(t) model -> 6-DOF response -> Dataset.
 
 The glue between :mod:`gearcrack.fourier` and :mod:`gearcrack.dynamics` that the workflow's
-per-level job runs; it defines the data contract of ``signals/{crack}.nc``.
+simulation job runs for its chunk of levels; it defines the data contract of a crack level in
+``signals/{first}-{last}.nc`` and ``signals.nc``.
 """
 
 from __future__ import annotations
@@ -120,7 +121,7 @@ def simulate_level(
     fourier_settings: dict[str, Any],
     record: dict[str, Any],
 ) -> xr.Dataset:
-    """Simulate one crack level and return its signals (the ``signals/{crack}.nc`` contract)."""
+    """Simulate one crack level and return its signals (one crack level of ``signals.nc``)."""
     (signals,) = simulate_levels(
         model,
         theta,
