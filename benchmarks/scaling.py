@@ -2,7 +2,8 @@
 
 ``python benchmarks/scaling.py`` runs each case in a fresh subprocess (so peak memory is the
 case's own) and prints one JSON line per case: wall time [s] and peak resident memory [MiB]
-of stiffness -> Fourier fit -> simulation -> per-chunk NetCDF -> gather, for the thesis
+of stiffness -> Fourier fit -> simulation -> per-chunk NetCDF -> gather (one chunk in memory
+at a time, as the workflow's gather job), for the thesis
 gearbox with N crack levels spread evenly over 0-79 %.  Called by ``benchmarks/run.py``.
 """
 
@@ -70,10 +71,12 @@ def run_case(levels: int, duration: float) -> dict:
             io.write_netcdf(xr.concat(chunk, dim="crack_level"), path)
             paths.append(path)
             del chunk
-        gathered = xr.concat(
-            [xr.load_dataset(p, engine="netcdf4") for p in paths], dim="crack_level"
+        # Gathered as the workflow's gather job does: one chunk in memory at a time.
+        io.write_netcdf_concatenated(
+            (xr.load_dataset(p, engine="netcdf4") for p in paths),
+            Path(tmp) / "signals.nc",
+            "crack_level",
         )
-        io.write_netcdf(gathered, Path(tmp) / "signals.nc")
         size = (Path(tmp) / "signals.nc").stat().st_size
     return {
         "levels": levels,
