@@ -40,7 +40,6 @@ _KAPPA = np.array([0, -0.1850, -1 / 9, -0.0823, -0.0415, 0])
 _GAMMA = np.hstack((0, np.cumsum(1 / np.arange(1, MAX_ORDER + 1))))
 _ALPHA = (1 - _KAPPA) * _GAMMA
 _ERROR_CONST = _KAPPA * _GAMMA + 1 / np.arange(1, MAX_ORDER + 2)
-_ROWS = np.arange(MAX_ORDER + 3)
 
 
 @dataclass(frozen=True)
@@ -380,9 +379,7 @@ def _accept(s, accepted, d, scale, error_norm, safety):
     old = s.differences[accepted]
     s.differences[accepted] = _UPDATE[order] @ np.concatenate([old, d[:, None]], axis=1)
     s.equal_steps[accepted] += 1
-    members = (
-        np.flatnonzero(accepted) if isinstance(accepted, np.ndarray) else np.arange(order.size)
-    )
+    members = _positions(s, accepted)
     ready = s.equal_steps[members] >= order + 1
     if not ready.any():
         return
@@ -411,7 +408,7 @@ def _dense_output(output, t_eval, s, accepted):
 
     Scipy's ``BdfDenseOutput``: the interpolating polynomial of the difference array.
     """
-    members = np.flatnonzero(accepted) if isinstance(accepted, np.ndarray) else _all(s)
+    members = _positions(s, accepted)
     first = s.next_output[members]
     last = np.searchsorted(t_eval, s.t[members], side="right")
     s.next_output[members] = last
@@ -440,6 +437,6 @@ def _dense_output(output, t_eval, s, accepted):
         output[s.ids[member], start:stop] = values
 
 
-def _all(s) -> NDArray[np.intp]:
-    """Positions of every member of the batch."""
-    return np.arange(s.ids.size)
+def _positions(s, accepted) -> NDArray[np.intp]:
+    """Positions in the batch of ``accepted`` (a mask, or ``slice(None)`` for every member)."""
+    return np.flatnonzero(accepted) if isinstance(accepted, np.ndarray) else np.arange(s.ids.size)
