@@ -220,6 +220,17 @@ def linear_system(model: GearboxModel) -> LinearSystem:
 # --- mesh stiffness as a function of time ------------------------------------------------
 
 
+def period_values(stiffness: StiffnessFunction, period: float, samples: int) -> FloatArray:
+    """k_t at ``t_j = j period / samples``, j = 0..samples (both ends of one period).
+
+    A trigonometric series (``grid_values``) is evaluated exactly by one FFT; any other
+    stiffness function point by point.
+    """
+    if hasattr(stiffness, "grid_values"):
+        return stiffness.grid_values(samples)
+    return np.asarray(stiffness(np.arange(samples + 1) * period / samples), dtype=float)
+
+
 class PeriodicStiffness:
     """k_t(t) by periodic linear interpolation of the computed stiffness (no fit error).
 
@@ -502,11 +513,7 @@ def simulate(
         (:class:`PeriodicStiffness`, :class:`gearcrack.fourier.TrigSeries`).
     """
     period = stiffness.period
-    if hasattr(stiffness, "grid_values"):  # a trigonometric series: exact values by one FFT
-        peak = np.max(stiffness.grid_values(8192))
-    else:
-        peak = np.max(stiffness(np.linspace(0.0, period, 8193)))
-    k_max = 1.05 * float(peak)
+    k_max = 1.05 * float(np.max(period_values(stiffness, period, 8192)))
     times = np.arange(samples) / sample_rate
     if method == "settle":
         step = 1 / (sample_rate * steps_per_sample)
@@ -596,10 +603,7 @@ def simulate_ivp(
 
 def _mean_static_state(system: LinearSystem, stiffness, period: float) -> FloatArray:
     """Static equilibrium under the mean of k_t over one period (sampled)."""
-    if hasattr(stiffness, "grid_values"):  # a trigonometric series: exact values by one FFT
-        values = stiffness.grid_values(4096)[:-1]
-    else:
-        values = stiffness(np.linspace(0.0, period, 4096, endpoint=False))
+    values = period_values(stiffness, period, 4096)[:-1]
     return system.static_state(float(np.mean(values)))
 
 
@@ -676,9 +680,7 @@ def _stiffness_table(stiffness, period: float, samples: int = 1 << 16) -> FloatA
     2^16 points: 0.5 microsecond spacing at 30 Hz, far finer than the 22.8 kHz highest mesh
     harmonic.
     """
-    if hasattr(stiffness, "grid_values"):
-        return stiffness.grid_values(samples)
-    return np.asarray(stiffness(np.arange(samples + 1) * period / samples), dtype=float)
+    return period_values(stiffness, period, samples)
 
 
 def _fast_scalar_stiffness(stiffness, period: float, samples: int = 1 << 16):
