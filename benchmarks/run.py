@@ -101,17 +101,17 @@ def rule_totals(results: Path) -> dict[str, dict[str, float]]:
 def ode15s_emulation(study: config.Study) -> dict[str, float]:
     """The thesis_ode15s solve of one level by scipy's BDF vs per level of a 36-level batch."""
     settings = study.settings
-    dynamics = settings["dynamics"]
+    dynamics = settings.dynamics
     f1 = config.shaft_frequency(study.gearbox)
-    record = settings["record"]
-    fs, samples = record["sample_rate_hz"], round(record["duration_s"] * record["sample_rate_hz"])
+    record = settings.record
+    fs, samples = record.sample_rate_hz, round(record.duration_s * record.sample_rate_hz)
     model = config.gearbox_model(study.gearbox, study.pair, dynamics)
     cracks = [level.crack for level in study.levels[-36:]]
     theta, k = mesh_stiffness(
         study.pair,
         cracks,
-        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-        cracked_tooth=settings["crack"]["cracked_tooth"],
+        samples_per_mesh=settings.stiffness.samples_per_mesh,
+        cracked_tooth=settings.crack.cracked_tooth,
     )
     series = [
         TrigSeries.from_series(
@@ -121,7 +121,7 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
                 healthy=False,
                 mesh_frequency=study.pair.n_pinion * f1,
                 shaft_frequency=f1,
-                settings=settings["fourier"],
+                settings=settings.fourier,
             )[0],
             f1,
         )
@@ -131,9 +131,9 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
         sample_rate=fs,
         samples=samples,
         shaft_frequency=f1,
-        rtol=dynamics["rtol"],
-        atol=dynamics["atol"],
-        settling_time=dynamics["settling_time_s"],
+        rtol=dynamics.rtol,
+        atol=dynamics.atol,
+        settling_time=dynamics.settling_time_s,
     )
     scipy_s, _ = timed(lambda: simulate_absolute_ivp(model, series[-1], **common))
     batch_s, _ = timed(lambda: simulate_absolute_bdf(model, series, **common))
@@ -147,24 +147,23 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
 
 def main() -> int:
     load_at_start = os.getloadavg()[0]
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis"]
+    study = config.load_study(ROOT / "config" / "config.yaml", "thesis", root=ROOT)
     settings = study.settings
     cracks = [level.crack for level in study.levels]
     stiffness_time, (theta, k) = timed(
         lambda: mesh_stiffness(
             study.pair,
             cracks,
-            samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-            cracked_tooth=settings["crack"]["cracked_tooth"],
+            samples_per_mesh=settings.stiffness.samples_per_mesh,
+            cracked_tooth=settings.crack.cracked_tooth,
         ),
         repeat=3,
     )
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
     system = linear_system(model)
     k_of_t = PeriodicStiffness(theta, k[-1], config.shaft_frequency(study.gearbox))
-    record = settings["record"]
-    fs, samples = record["sample_rate_hz"], round(record["duration_s"] * record["sample_rate_hz"])
+    record = settings.record
+    fs, samples = record.sample_rate_hz, round(record.duration_s * record.sample_rate_hz)
     ours_time, ours = timed(
         lambda: simulate(system, k_of_t, sample_rate=fs, samples=samples), repeat=3
     )
@@ -191,8 +190,8 @@ def main() -> int:
         results[f"{name}_s"] = seconds
         results[f"{name}_ratio"] = seconds / ours_time
         results[f"{name}_max_difference_of_rms"] = float(np.max(np.abs(y - y_ours)) / y_ours.std())
-    studies = config.load_studies(workflow_config, ROOT, "workflow/schemas")
-    results |= ode15s_emulation(studies["thesis_ode15s"])
+    ode15s = config.load_study(ROOT / "config" / "config.yaml", "thesis_ode15s", root=ROOT)
+    results |= ode15s_emulation(ode15s)
     results |= workflow_timings()
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     import scaling  # noqa: PLC0415 (a sibling script, not a package)

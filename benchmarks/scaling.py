@@ -9,6 +9,7 @@ gearbox with N crack levels spread evenly over 0-79 %.  Called by ``benchmarks/r
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import resource
@@ -32,10 +33,9 @@ CASES = [(10, 0.1), (100, 0.1), (1000, 0.1), (10, 1.0), (100, 1.0)]
 def run_case(levels: int, duration: float) -> dict:
     """One case in this process: returns wall time and peak memory."""
     start = time.perf_counter()
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis"]
+    study = config.load_study(ROOT / "config" / "config.yaml", "thesis", root=ROOT)
     settings = study.settings
-    angle = math.radians(settings["crack"]["angle_deg"])
+    angle = math.radians(settings.crack.angle_deg)
     full = study.pair.full_crack_length(angle)
     cracks = [
         config.crack_from_length(study.pair, f * 0.79 * full, angle)
@@ -44,12 +44,12 @@ def run_case(levels: int, duration: float) -> dict:
     theta, k = mesh_stiffness(
         study.pair,
         cracks,
-        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-        cracked_tooth=settings["crack"]["cracked_tooth"],
+        samples_per_mesh=settings.stiffness.samples_per_mesh,
+        cracked_tooth=settings.crack.cracked_tooth,
     )
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
-    record = {**settings["record"], "duration_s": duration}
-    chunk_size = settings["dynamics"]["levels_per_job"]  # one workflow job's levels
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
+    record = dataclasses.replace(settings.record, duration_s=duration)
+    chunk_size = settings.dynamics.levels_per_job  # one workflow job's levels
     with tempfile.TemporaryDirectory() as tmp:
         paths = []
         for first in range(0, levels, chunk_size):
@@ -61,8 +61,8 @@ def run_case(levels: int, duration: float) -> dict:
                     healthy=i == 0,
                     n_pinion=study.pair.n_pinion,
                     shaft_frequency=config.shaft_frequency(study.gearbox),
-                    dynamics=settings["dynamics"],
-                    fourier_settings=settings["fourier"],
+                    dynamics=settings.dynamics,
+                    fourier_settings=settings.fourier,
                     record=record,
                 ).expand_dims(crack_level=[float(i)])
                 for i in range(first, min(first + chunk_size, levels))

@@ -14,7 +14,7 @@ CRACK_ANGLE = math.radians(45)
 
 @pytest.fixture(scope="session")
 def thesis_gearbox() -> dict:
-    return config.load_yaml(ROOT / "config" / "gearboxes" / "thesis.yaml")
+    return config.load_gearbox(ROOT / "config" / "gearboxes" / "thesis.yaml")
 
 
 @pytest.fixture(scope="session")

@@ -10,7 +10,7 @@ import xarray as xr
 
 from gearcrack import analysis as an
 from gearcrack import indicators as ind
-from gearcrack import io
+from gearcrack import io, settings
 
 # A small synthetic study (not the thesis's numbers): 0.1 s at 4 kHz is one revolution of a
 # 10 Hz shaft; 19 teeth give fm = 190 Hz; every regular component lies on a 10 Hz FFT bin.
@@ -20,11 +20,11 @@ F1 = 10.0
 FM = 19 * F1
 LEVELS = [0.0, 0.1, 0.2, 0.3, 2.0, 4.0, 6.0, 8.0, 10.0, 55.0, 60.0]
 Q2 = [0.0] * 9 + [1e-4, 2e-4]
-SETTINGS = {
-    "n_mesh_harmonics": 4,
-    "n_shaft_harmonics": 5,
-    "baseline_levels_percent": [0.0, 0.1, 0.2, 0.3],
-}
+SETTINGS = settings.section(
+    "analysis",
+    {"n_mesh_harmonics": 4, "n_shaft_harmonics": 5, "baseline_levels_percent": [0, 0.1, 0.2, 0.3]},
+)
+DEFAULTS = settings.section("analysis")
 STATIC = 5e-6  # m
 
 
@@ -83,26 +83,6 @@ def assert_described(dataset: xr.Dataset) -> None:
 
 
 # --- settings and level sets -----------------------------------------------------------------
-def test_resolve_settings_defaults_and_merge():
-    cfg = an.resolve_settings({"detection": {"change_percent": 5}})
-    assert cfg["detection"] == {
-        "change_percent": 5,
-        "fgp_percent": 1.0,
-        "frequency_fgp_percent": 1.0,
-    }
-    assert cfg["n_mesh_harmonics"] == 8
-    assert an.DEFAULT_SETTINGS["detection"]["change_percent"] == 10.0  # not mutated
-
-
-@pytest.mark.parametrize(
-    "bad",
-    [{"unknown": 1}, {"detection": {"nope": 1}}, {"method1_variant": "one_sided"}],
-)
-def test_resolve_settings_rejects(bad):
-    with pytest.raises(ValueError):
-        an.resolve_settings(bad)
-
-
 def test_level_sets(signals):
     sets = an.crack_level_sets(signals, SETTINGS)
     np.testing.assert_array_equal(sets["baseline_member"], [1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0])
@@ -114,7 +94,9 @@ def test_level_sets(signals):
 
 def test_missing_baseline_level_raises(signals):
     with pytest.raises(ValueError, match="baseline level 0.5"):
-        an.crack_level_sets(signals, {"baseline_levels_percent": [0, 0.5]})
+        an.crack_level_sets(
+            signals, settings.section("analysis", {"baseline_levels_percent": [0, 0.5]})
+        )
 
 
 # --- residuals --------------------------------------------------------------------------------
@@ -291,7 +273,7 @@ def first_level(rows, signal="original", indicator="kurtosis"):
     ],
 )
 def test_detection_stays_beyond(series, expected):
-    rows = an.detection_table(detection_dataset(LEV, {("original", "kurtosis"): series}))
+    rows = an.detection_table(detection_dataset(LEV, {("original", "kurtosis"): series}), DEFAULTS)
     assert first_level(rows) == expected
     (row,) = rows
     assert row["detected"] is (expected is not None)
@@ -300,7 +282,9 @@ def test_detection_stays_beyond(series, expected):
 
 def test_detection_threshold_setting():
     ds = detection_dataset(LEV, {("original", "kurtosis"): [0, 2, 5, 12, 20, 30]})
-    rows = an.detection_table(ds, {"detection": {"change_percent": 4}})
+    rows = an.detection_table(
+        ds, settings.section("analysis", {"detection": {"change_percent": 4}})
+    )
     assert first_level(rows) == 2.0
 
 
@@ -310,7 +294,7 @@ def test_detection_skips_healthy_and_baseline_levels():
         {("original", "kurtosis"): [50, 50, 20, 30]},
         trend=np.array([True, False, True, True]),
     )
-    assert first_level(an.detection_table(ds)) == 1.0
+    assert first_level(an.detection_table(ds, DEFAULTS)) == 1.0
 
 
 def test_detection_fgp_rise_over_reference():
@@ -321,18 +305,18 @@ def test_detection_fgp_rise_over_reference():
         {("residual_method2", "fgp"): fgp, ("residual_method2", "rms"): [0, 0, 20, 30, 40, 50]},
         refs=[0.0, 0.0, 0.0],
     )
-    rows = an.detection_table(ds)
+    rows = an.detection_table(ds, DEFAULTS)
     assert first_level(rows, "residual_method2", "fgp") == 3.0
     # with the reference at level 1 the rise is measured from 3.2
     ds = ds.assign_coords(reference_level=("signal", [0.0, 0.0, 1.0]))
-    assert first_level(an.detection_table(ds), "residual_method2", "fgp") == 4.0
+    assert first_level(an.detection_table(ds, DEFAULTS), "residual_method2", "fgp") == 4.0
 
 
 def test_detection_frequency_fgp_and_not_applicable():
     ds = detection_dataset(
         LEV, {("original", "kurtosis"): [0, 0, 0, 0, 0, 0]}, frequency_fgp=[0, 0.4, 2, 30, 1, 40]
     )
-    rows = an.detection_table(ds)
+    rows = an.detection_table(ds, DEFAULTS)
     assert {(r["signal"], r["indicator"]) for r in rows} == {
         ("original", "kurtosis"),
         ("frequency_domain", "fgp"),

@@ -162,11 +162,10 @@ def test_output_starts_at_the_initial_state():
 def test_gearbox_at_ode15s_tolerances_matches_scipy_statistically():
     # At rtol 1e-3 the solution's error exceeds the vibration and flips with rounding, so the
     # batched and scipy solves of the thesis gearbox are compared by their statistics.
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis_ode15s"]
+    study = config.load_study(ROOT / "config" / "config.yaml", "thesis_ode15s", root=ROOT)
     settings = study.settings
     f1 = config.shaft_frequency(study.gearbox)
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
     theta, k = mesh_stiffness(
         study.pair, [study.levels[0].crack], samples_per_mesh=200, cracked_tooth=0
     )
@@ -176,7 +175,7 @@ def test_gearbox_at_ode15s_tolerances_matches_scipy_statistically():
         healthy=True,
         mesh_frequency=study.pair.n_pinion * f1,
         shaft_frequency=f1,
-        settings=settings["fourier"],
+        settings=settings.fourier,
     )
     k_of_t = fourier.TrigSeries.from_series(series, f1)
     common = dict(sample_rate=10_000.0, samples=1000, shaft_frequency=f1, rtol=1e-3, atol=1e-6)

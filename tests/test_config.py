@@ -9,14 +9,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from gearcrack import config
+from gearcrack import config, settings
 from gearcrack.geometry import GearPair
 
 from .conftest import ROOT
 
 
 def test_thesis_grid(workflow_config, thesis_pair):
-    levels = config.crack_grid(thesis_pair, workflow_config["study_settings"]["thesis"]["crack"])
+    crack = settings.section("crack", workflow_config["study_settings"]["thesis"]["crack"])
+    levels = config.crack_grid(thesis_pair, crack)
     assert len(levels) == 1 + 9 + 39 + 23  # healthy, baseline, q1 steps, q2 steps
     assert levels[0].percent == 0 and levels[0].id == "c000000"
     assert [lv.percent for lv in levels] == sorted(lv.percent for lv in levels)
@@ -49,7 +50,7 @@ def test_masses_derived_from_density():
 
 def test_example_metric_geometry_by_hand():
     """Contact ratio and q1_max of the second shipped gearbox, computed by hand."""
-    gearbox = config.load_yaml(ROOT / "config/gearboxes/example_metric.yaml")
+    gearbox = config.load_gearbox(ROOT / "config/gearboxes/example_metric.yaml")
     pair = config.gear_pair(gearbox)
     m, z1, z2, a0 = 2e-3, 25, 45, math.radians(20)
     rb1, rb2 = z1 * m / 2 * math.cos(a0), z2 * m / 2 * math.cos(a0)
@@ -221,10 +222,10 @@ def test_snakemake_reports_bad_config_without_traceback(workflow_config, tmp_pat
 )
 def test_whole_revolutions_shortens_the_record(speed, rate, duration, expected):
     record = {"sample_rate_hz": rate, "duration_s": duration, "whole_revolutions": True}
-    config.whole_revolutions(record, speed)
-    assert record["duration_s"] == pytest.approx(expected, rel=1e-12)
-    samples = record["duration_s"] * rate
-    revolutions = record["duration_s"] * speed
+    shortened = config.whole_revolution_duration(settings.section("record", record), speed)
+    assert shortened == pytest.approx(expected, rel=1e-12)
+    samples = shortened * rate
+    revolutions = shortened * speed
     assert samples == pytest.approx(round(samples))
     # Exact where fs / f1 allows; else (27 Hz at 10 kHz) within half a sample.
     assert abs(revolutions - round(revolutions)) <= 0.5 * speed / rate + 1e-12
@@ -232,5 +233,4 @@ def test_whole_revolutions_shortens_the_record(speed, rate, duration, expected):
 
 def test_whole_revolutions_off_leaves_the_record():
     record = {"sample_rate_hz": 1e4, "duration_s": 0.11, "whole_revolutions": False}
-    config.whole_revolutions(record, 30.0)
-    assert record["duration_s"] == 0.11
+    assert config.whole_revolution_duration(settings.section("record", record), 30.0) == 0.11

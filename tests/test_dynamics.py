@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from gearcrack import config
+from gearcrack import config, settings
 from gearcrack.dynamics import (
     PeriodicStiffness,
     PropagatorTable,
@@ -25,7 +25,15 @@ from gearcrack.stiffness import Crack, mesh_stiffness
 from .conftest import CRACK_ANGLE
 
 FS, SAMPLES = 1e4, 1000
-DYNAMICS = {"mesh_force_sign": "printed", "torque": "as_printed"}
+DYNAMICS = settings.section(
+    "dynamics",
+    {
+        "stiffness_model": "fourier",
+        "mesh_force_sign": "printed",
+        "torque": "as_printed",
+        "method": "periodic",
+    },
+)
 
 
 @pytest.fixture(scope="module")

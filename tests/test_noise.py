@@ -9,7 +9,7 @@ import pytest
 import xarray as xr
 from scipy import stats
 
-from gearcrack import analysis, tsa
+from gearcrack import analysis, settings, tsa
 from gearcrack import indicators as ind
 from gearcrack import residuals as res
 from gearcrack.noise import (
@@ -413,8 +413,9 @@ def run(x: np.ndarray, **kwargs) -> NoisyIndicators:
 def test_infinite_snr_equals_the_clean_pipeline_exactly():
     x = gear_signals()
     ds = clean_dataset(x)
-    td = analysis.time_domain_indicators(ds, analysis.residual_signals(ds))
-    fd = analysis.frequency_domain_indicators(ds)
+    defaults = settings.section("analysis")
+    td = analysis.time_domain_indicators(ds, analysis.residual_signals(ds, defaults), defaults)
+    fd = analysis.frequency_domain_indicators(ds, defaults)
     m2_ref = int(
         np.flatnonzero(LEVELS == float(td["reference_level"].sel(signal="residual_method2")))[0]
     )

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import re
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -15,7 +16,7 @@ import xarray as xr
 
 from gearcrack import analysis as an
 from gearcrack import indicators as ind
-from gearcrack import io, noise, tsa
+from gearcrack import io, noise, settings, tsa
 from gearcrack import noise_study as ns
 from gearcrack.plotting import fig_noise_1, fig_noise_2, fig_noise_3, fig_noise_4
 from tests.test_analysis import SETTINGS, synthetic_signals
@@ -31,6 +32,11 @@ NOISE = {
     "example_levels_percent": [0.0, 10.0, 60.0],
     "figure_snr_db": 20.0,
 }
+RECORD = settings.section("record", {"sample_rate_hz": 4000, "duration_s": 0.1})
+
+
+def noise_settings(**changes) -> settings.NoiseSettings:
+    return settings.section("noise", NOISE | changes)
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +46,7 @@ def signals() -> xr.Dataset:
 
 @pytest.fixture(scope="module")
 def dataset(signals) -> xr.Dataset:
-    return ns.noise_dataset(signals, NOISE, SETTINGS)
+    return ns.noise_dataset(signals, noise_settings(), SETTINGS)
 
 
 def stiffness() -> xr.Dataset:
@@ -58,41 +64,52 @@ def stiffness() -> xr.Dataset:
 
 # --- settings --------------------------------------------------------------------------------
 def test_default_settings_are_consistent():
-    cfg = ns.resolve_settings()
-    assert cfg["realizations"] >= 2 / cfg["false_alarm"] - 1  # two-sided quantile bound
+    cfg = settings.section("noise")
+    assert cfg.realizations >= 2 / cfg.false_alarm - 1  # two-sided quantile bound
+    assert ns.settings_problems(cfg, RECORD) == []
     assert ns.indicator_directions(cfg)["frequency_fgp"] == "up"
     assert ns.indicator_directions(cfg)["kurtosis"] == "both"
-    assert ns.DEFAULT_SETTINGS["snr_db"] == [40.0, 20.0, 10.0, 0.0]  # not mutated
 
 
 @pytest.mark.parametrize(
     ("bad", "match"),
     [
-        ({"bogus": 1}, "unknown noise settings"),
-        ({"realizations": 100, "false_alarm": 0.01}, "needs >= 199 realizations"),
-        ({"rising_indicators": ["nope"]}, "unknown indicators"),
-        ({"snr_db": [10.0, 10.0]}, "repeat"),
-        ({"snr_db": [-math.inf]}, "snr_db"),
-        ({"noise_model": "bandlimited"}, "band_hz"),
-        ({"band_hz": [10.0, 100.0]}, "only used"),
-        ({"tsa_method": "spline"}, "tsa_method"),
-        ({"required_probability": 0.0}, "required_probability"),
+        ({"bogus": 1}, "'bogus' was unexpected"),
+        ({"snr_db": [10.0, 10.0]}, "non-unique"),
+        ({"tsa_method": "spline"}, "'spline' is not one of"),
+        ({"required_probability": 0.0}, "less than or equal to the minimum of 0"),
     ],
 )
-def test_resolve_settings_rejects(bad, match):
-    with pytest.raises(ValueError, match=match):
-        ns.resolve_settings(bad)
+def test_schema_rejects(bad, match):
+    with pytest.raises(settings.ConfigError, match=match):
+        settings.section("noise", bad)
+
+
+@pytest.mark.parametrize(
+    ("bad", "match"),
+    [
+        ({"realizations": 100, "false_alarm": 0.01}, "realizations: .* needs >= 199"),
+        ({"rising_indicators": ["nope"]}, "rising_indicators: unknown indicators"),
+        ({"snr_db": [-math.inf]}, "snr_db"),
+        ({"noise_model": "bandlimited"}, "band_hz"),
+        ({"noise_model": "bandlimited", "band_hz": [10.0, 3000.0]}, "fs/2 = 2000 Hz"),
+        ({"band_hz": [10.0, 100.0]}, "only used"),
+    ],
+)
+def test_settings_problems(bad, match):
+    (problem,) = ns.settings_problems(settings.section("noise", bad), RECORD)
+    assert re.search(match, problem), problem
 
 
 def test_one_sided_thresholds_need_half_the_realizations():
     every = list(noise.NOISY_INDICATORS)
-    assert ns.resolve_settings(
-        {"realizations": 99, "false_alarm": 0.01, "rising_indicators": every}
-    )
-    with pytest.raises(ValueError, match="needs >= 99"):
-        ns.resolve_settings({"realizations": 98, "false_alarm": 0.01, "rising_indicators": every})
+    one_sided = {"false_alarm": 0.01, "rising_indicators": every}
+    assert not ns.settings_problems(settings.section("noise", one_sided), RECORD)
+    fewer = settings.section("noise", one_sided | {"realizations": 98})
+    assert "needs >= 99" in ns.settings_problems(fewer, RECORD)[0]
     # The Gaussian threshold has no such bound.
-    assert ns.resolve_settings({"realizations": 5, "threshold": "gaussian"})
+    gaussian = settings.section("noise", {"realizations": 5, "threshold": "gaussian"})
+    assert not ns.settings_problems(gaussian, RECORD)
 
 
 # --- the dataset -----------------------------------------------------------------------------
@@ -177,9 +194,9 @@ def test_noisy_example_is_realization_zero(dataset):
 
 
 def test_deterministic_and_independent_of_workers(dataset, signals):
-    again = ns.noise_dataset(signals, NOISE, SETTINGS, workers=2)
+    again = ns.noise_dataset(signals, noise_settings(), SETTINGS, workers=2)
     xr.testing.assert_identical(again, dataset)
-    other = ns.noise_dataset(signals, NOISE | {"seed": 8}, SETTINGS)
+    other = ns.noise_dataset(signals, noise_settings(seed=8), SETTINGS)
     a = dataset["indicator_value"].sel(snr_db=20.0).to_numpy()
     b = other["indicator_value"].sel(snr_db=20.0).to_numpy()
     assert not np.array_equal(a, b, equal_nan=True)
@@ -187,7 +204,7 @@ def test_deterministic_and_independent_of_workers(dataset, signals):
 
 def test_levels_keep_their_noise_when_a_level_is_removed(dataset, signals):
     keep = [i for i in range(signals.sizes["crack_level"]) if i != 6]  # drop the 6 % level
-    part = ns.noise_dataset(signals.isel(crack_level=keep), NOISE | {"snr_db": [0.0]}, SETTINGS)
+    part = ns.noise_dataset(signals.isel(crack_level=keep), noise_settings(snr_db=[0.0]), SETTINGS)
     for signal in ("original", "residual_method1", "tsa_residual"):
         for indicator in ("rms", "kurtosis", "peak"):
             np.testing.assert_array_equal(
@@ -245,8 +262,7 @@ def test_thresholds_probabilities_and_roc(dataset):
 
 # --- the detection table ---------------------------------------------------------------------
 def test_detection_table_matches_the_dataset(dataset):
-    rows = ns.noise_detection_table(dataset, NOISE)
-    assert rows == ns.noise_detection_table(dataset)  # settings recorded in the attributes
+    rows = ns.noise_detection_table(dataset)
     first = dataset["earliest_detection_level"]
     pairs = {(r["signal"], r["indicator"]) for r in rows}
     assert ("residual_method1", "fm4") not in pairs  # not applicable: no row

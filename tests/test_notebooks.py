@@ -22,6 +22,7 @@ import xarray as xr
 from gearcrack import analysis as an
 from gearcrack import io
 from gearcrack.plotting import fig_3_2, fig_5_1
+from gearcrack.settings import StageSettings
 from tests.test_analysis import SETTINGS, synthetic_signals
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -75,7 +76,7 @@ def test_first_code_cell_holds_the_parameters(name, expected):
 # --- a synthetic study -----------------------------------------------------------------------
 def described(dataset: xr.Dataset, study: str) -> xr.Dataset:
     """Provenance attributes as the workflow writes them."""
-    dataset.attrs.update(io.provenance({"synthetic": True}, study))
+    dataset.attrs.update(StageSettings(study, gearbox={"synthetic": True}).provenance())
     return dataset
 
 

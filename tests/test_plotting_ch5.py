@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import inspect
 
@@ -52,7 +53,7 @@ def test_figure_renders_with_labelled_axes(name, datasets, tmp_path):
 
 def test_thesis_variant_settings_render(tmp_path):
     signals = synthetic_signals()
-    settings = {**SETTINGS, "method1_variant": "thesis"}
+    settings = dataclasses.replace(SETTINGS, method1_variant="thesis")
     residuals = an.residual_signals(signals, settings)
     indicators = an.indicator_dataset(signals, residuals, settings)
     for name in ("fig_5_2", "fig_5_3", "fig_5_4"):

@@ -108,7 +108,7 @@ def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     jobs = _planned_jobs(run_snakemake(workdir, "-n", "--configfile", str(edited)))
     assert "stiffness" not in jobs
     settings = cfg["study_settings"][STUDY]
-    levels = len(config.load_studies(cfg, workdir, "workflow/schemas")[STUDY].levels)
+    levels = len(config.load_study(edited, STUDY, root=workdir).levels)
     chunks = -(-levels // settings["dynamics"]["levels_per_job"])
     assert chunks > 1 and jobs["simulate"] == chunks and jobs["gather_signals"] == 1
     assert jobs["indicators"] == 1 and jobs["validation"] == 1

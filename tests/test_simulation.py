@@ -1,5 +1,7 @@
 """A chunk of crack levels simulated together equals the levels simulated one by one."""
 
+import dataclasses
+
 import pytest
 import xarray as xr
 
@@ -11,8 +13,7 @@ from .conftest import ROOT
 
 
 def _study(name: str) -> config.Study:
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    return config.load_studies(workflow_config, ROOT, "workflow/schemas")[name]
+    return config.load_study(ROOT / "config" / "config.yaml", name, root=ROOT)
 
 
 @pytest.mark.parametrize("name", ["thesis", "thesis_ode15s"])
@@ -23,18 +24,18 @@ def test_chunk_equals_levels_one_by_one(name):
     theta, k = mesh_stiffness(
         study.pair,
         [level.crack for level in levels],
-        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-        cracked_tooth=settings["crack"]["cracked_tooth"],
+        samples_per_mesh=settings.stiffness.samples_per_mesh,
+        cracked_tooth=settings.crack.cracked_tooth,
     )
-    record = settings["record"] | {"duration_s": 0.04}  # 1.2 revolutions keep this quick
+    record = dataclasses.replace(settings.record, duration_s=0.04)  # 1.2 revolutions: quick
     common = dict(
         n_pinion=study.pair.n_pinion,
         shaft_frequency=config.shaft_frequency(study.gearbox),
-        dynamics=settings["dynamics"],
-        fourier_settings=settings["fourier"],
+        dynamics=settings.dynamics,
+        fourier_settings=settings.fourier,
         record=record,
     )
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
     healthy = [level.percent == 0 for level in levels]
     together = simulate_levels(model, theta, list(k), healthy=healthy, **common)
     assert len(together) == 3
@@ -42,5 +43,5 @@ def test_chunk_equals_levels_one_by_one(name):
         alone = simulate_level(model, theta, row, healthy=is_healthy, **common)
         # Every level is computed on its own (also inside the batched BDF): bit for bit.
         xr.testing.assert_identical(chunk_member, alone)
-        assert chunk_member.attrs["method"] == settings["dynamics"]["method"]
-        assert chunk_member.sizes["time"] == round(0.04 * record["sample_rate_hz"])
+        assert chunk_member.attrs["method"] == settings.dynamics.method
+        assert chunk_member.sizes["time"] == round(0.04 * record.sample_rate_hz)

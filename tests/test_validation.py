@@ -6,6 +6,7 @@ import math
 import pytest
 
 from gearcrack import analysis, config, validation
+from gearcrack.settings import section
 from gearcrack.stiffness import Crack, stiffness_dataset
 
 from .test_analysis import synthetic_signals
@@ -30,7 +31,7 @@ def results(thesis_pair):
         nodes=24,
         min_section_fraction=0.0,
     )
-    settings = analysis.resolve_settings({"baseline_levels_percent": [0.0, 0.1, 0.2, 0.3]})
+    settings = section("analysis", {"baseline_levels_percent": [0.0, 0.1, 0.2, 0.3]})
     indicators = analysis.indicator_dataset(
         signals, analysis.residual_signals(signals, settings), settings
     )

@@ -30,8 +30,8 @@ Every level gets its indicator values (the datasets keep the full ``crack_level`
 boolean coordinates ``baseline_member``, ``trend_level`` and ``spectral_kurtosis_member`` mark
 the sets.
 
-Settings (``analysis`` block of a study; :data:`DEFAULT_SETTINGS` gives the defaults, which
-reproduce the thesis except where noted):
+Settings (:class:`gearcrack.settings.AnalysisSettings`, the ``analysis`` block of a study; the
+schema's defaults reproduce the thesis except where noted):
 
 ``signal_variable``
     The analysed variable of ``signals`` (``"y1"``, pinion vertical displacement, chapter 5).
@@ -59,8 +59,6 @@ reproduce the thesis except where noted):
 
 from __future__ import annotations
 
-import copy
-import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -71,10 +69,10 @@ import xarray as xr
 from gearcrack import indicators as ind
 from gearcrack import io
 from gearcrack import residuals as res
+from gearcrack.settings import AnalysisSettings
 
 __all__ = [
     "CHANGE_INDICATORS",
-    "DEFAULT_SETTINGS",
     "INDICATORS",
     "PERCENT_INDICATORS",
     "SIGNALS",
@@ -83,25 +81,11 @@ __all__ = [
     "frequency_domain_indicators",
     "indicator_dataset",
     "level_nearest",
-    "resolve_settings",
     "residual_signals",
     "time_domain_indicators",
     "write_detection_csv",
     "write_detection_markdown",
 ]
-
-DEFAULT_SETTINGS: dict[str, Any] = {
-    "signal_variable": "y1",
-    "n_mesh_harmonics": 8,
-    "n_shaft_harmonics": 10,
-    "method1_variant": "two_sided",
-    "remove_mean": False,
-    "baseline_levels_percent": [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9],
-    "threshold_sigma": 3.0,
-    "std_ddof": 1,
-    "detection": {"change_percent": 10.0, "fgp_percent": 1.0, "frequency_fgp_percent": 1.0},
-}
-"""Default analysis settings (see the module docstring)."""
 
 SIGNALS = ("original", "residual_method1", "residual_method2")
 """Labels of the ``signal`` dimension."""
@@ -170,46 +154,6 @@ _ROUND_DECIMALS = 9
 
 
 # --- settings and level sets ------------------------------------------------------------------
-def resolve_settings(settings: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The analysis settings with :data:`DEFAULT_SETTINGS` filled in for missing keys.
-
-    Parameters
-    ----------
-    settings
-        Partial or complete settings (the study's ``analysis`` block); None for the defaults.
-
-    Returns
-    -------
-    dict
-        Complete settings; ``detection`` is merged key by key.
-
-    Raises
-    ------
-    ValueError
-        For an unknown key or an invalid value.
-    """
-    out = copy.deepcopy(DEFAULT_SETTINGS)
-    given = dict(settings or {})
-    unknown = set(given) - set(out)
-    if unknown:
-        raise ValueError(f"unknown analysis settings: {sorted(unknown)}")
-    detection = dict(given.pop("detection", None) or {})
-    unknown = set(detection) - set(out["detection"])
-    if unknown:
-        raise ValueError(f"unknown analysis.detection settings: {sorted(unknown)}")
-    out.update(given)
-    out["detection"].update(detection)
-    if out["method1_variant"] not in ("two_sided", "thesis"):
-        raise ValueError(
-            f"method1_variant must be 'two_sided' or 'thesis', got {out['method1_variant']!r}"
-        )
-    if not out["baseline_levels_percent"]:
-        raise ValueError("baseline_levels_percent must list at least one level")
-    if not (math.isfinite(out["threshold_sigma"]) and out["threshold_sigma"] > 0):
-        raise ValueError(f"threshold_sigma must be positive, got {out['threshold_sigma']!r}")
-    return out
-
-
 def level_nearest(crack_level: Sequence[float] | np.ndarray, percent: float) -> int:
     """Index of the crack level nearest to ``percent``.
 
@@ -229,7 +173,7 @@ def level_nearest(crack_level: Sequence[float] | np.ndarray, percent: float) -> 
     return int(np.argmin(np.abs(levels - percent)))
 
 
-def crack_level_sets(signals: xr.Dataset, settings: Mapping[str, Any] | None = None) -> xr.Dataset:
+def crack_level_sets(signals: xr.Dataset, settings: AnalysisSettings) -> xr.Dataset:
     """Boolean coordinates marking the baseline, trend and spectral-kurtosis levels.
 
     Parameters
@@ -251,12 +195,12 @@ def crack_level_sets(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
     ValueError
         If the levels are not increasing from a healthy 0 %, or a baseline level is missing.
     """
-    cfg = resolve_settings(settings)
+    cfg = settings
     levels = signals["crack_level"].to_numpy().astype(np.float64)
     if levels.size < 2 or levels[0] != 0 or np.any(np.diff(levels) <= 0):
         raise ValueError("crack_level must increase from the healthy level 0 %")
     baseline = np.zeros(levels.size, dtype=bool)
-    for percent in cfg["baseline_levels_percent"]:
+    for percent in cfg.baseline_levels_percent:
         i = level_nearest(levels, percent)
         if abs(levels[i] - percent) > _LEVEL_TOLERANCE:
             raise ValueError(
@@ -264,8 +208,8 @@ def crack_level_sets(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
                 f"{levels[i]:.4f} %); add it to crack.extra_levels_percent"
             )
         baseline[i] = True
-    if baseline.sum() < cfg["std_ddof"] + 1:
-        raise ValueError(f"the baseline needs more than std_ddof = {cfg['std_ddof']} levels")
+    if baseline.sum() < cfg.std_ddof + 1:
+        raise ValueError(f"the baseline needs more than std_ddof = {cfg.std_ddof} levels")
     healthy = levels == 0
     trend = healthy | ~baseline
     if "q2" not in signals.coords:
@@ -298,8 +242,8 @@ def _level_coords(signals: xr.Dataset) -> dict[str, xr.DataArray]:
     return {name: coord for name, coord in signals.coords.items() if coord.dims == ("crack_level",)}
 
 
-def _signal(signals: xr.Dataset, cfg: Mapping[str, Any]) -> xr.DataArray:
-    name = cfg["signal_variable"]
+def _signal(signals: xr.Dataset, cfg: AnalysisSettings) -> xr.DataArray:
+    name = cfg.signal_variable
     if name not in signals:
         raise ValueError(f"signals has no variable {name!r}")
     return signals[name].transpose("crack_level", "time")
@@ -327,7 +271,7 @@ def _reference_index(sets: xr.Dataset) -> int:
 
 
 # --- residual signals (section 5.2) -----------------------------------------------------------
-def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = None) -> xr.Dataset:
+def residual_signals(signals: xr.Dataset, settings: AnalysisSettings) -> xr.Dataset:
     """Residual and difference signals of every crack level (sections 2.2.2 and 5.2).
 
     Parameters
@@ -348,20 +292,20 @@ def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
         angle), all [m] on (crack_level, time), with the level-set coordinates of
         :func:`crack_level_sets`.  Attributes list the removed frequencies.
     """
-    cfg = resolve_settings(settings)
+    cfg = settings
     x = _signal(signals, cfg)
     fs, fm, f1 = _frequencies(signals)
     data = x.to_numpy()
     n = data.shape[-1]
-    nm, ns = cfg["n_mesh_harmonics"], cfg["n_shaft_harmonics"]
+    nm, ns = cfg.n_mesh_harmonics, cfg.n_shaft_harmonics
     common = {"fs": fs, "mesh_frequency": fm, "shaft_frequency": f1}
     m1 = res.residual_method1(
         data,
         **common,
         n_mesh_harmonics=nm,
         n_shaft_harmonics=ns,
-        variant=cfg["method1_variant"],
-        remove_mean=cfg["remove_mean"],
+        variant=cfg.method1_variant,
+        remove_mean=cfg.remove_mean,
     )
     m1_thesis = res.residual_method1(
         data,
@@ -369,10 +313,10 @@ def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
         n_mesh_harmonics=nm,
         n_shaft_harmonics=ns,
         variant="thesis",
-        remove_mean=cfg["remove_mean"],
+        remove_mean=cfg.remove_mean,
     )
     diff = res.difference_signal(
-        data, **common, n_mesh_harmonics=nm, n_shaft_harmonics=ns, remove_mean=cfg["remove_mean"]
+        data, **common, n_mesh_harmonics=nm, n_shaft_harmonics=ns, remove_mean=cfg.remove_mean
     )
     if signals["crack_level"].to_numpy()[0] != 0:
         raise ValueError("the first crack level must be the healthy gear (0 %)")
@@ -384,8 +328,8 @@ def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
     dims = ("crack_level", "time")
     coords = {**_level_coords(signals), "time": signals["time"]}
     units = x.attrs.get("units", "m")
-    name = x.attrs.get("long_name", cfg["signal_variable"])
-    variant = cfg["method1_variant"]
+    name = x.attrs.get("long_name", cfg.signal_variable)
+    variant = cfg.method1_variant
     variant_text = {
         "two_sided": "two-sided removal, exactly real",
         "thesis": "thesis variant: positive-frequency bins zeroed, real part kept",
@@ -398,7 +342,7 @@ def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
                 {
                     "units": units,
                     "long_name": f"Method 1 residual of {name} ({variant_text[variant]})",
-                    "variant": cfg["method1_variant"],
+                    "variant": cfg.method1_variant,
                 },
             ),
             "residual_method1_thesis": (
@@ -438,14 +382,14 @@ def residual_signals(signals: xr.Dataset, settings: Mapping[str, Any] | None = N
     out.attrs.update(
         {
             "title": "residual and difference signals (thesis section 5.2)",
-            "signal_variable": cfg["signal_variable"],
+            "signal_variable": cfg.signal_variable,
             "sample_rate": fs,
             "mesh_frequency": fm,
             "shaft_frequency": f1,
             "n_mesh_harmonics": nm,
             "n_shaft_harmonics": ns,
-            "method1_variant": cfg["method1_variant"],
-            "remove_mean": int(cfg["remove_mean"]),
+            "method1_variant": cfg.method1_variant,
+            "remove_mean": int(cfg.remove_mean),
             "method1_removed_frequencies_hz": (np.union1d(mesh_bins, shaft_bins) * bin_hz).tolist(),
             "mesh_harmonic_frequencies_hz": (mesh_bins * bin_hz).tolist(),
             "shaft_harmonic_frequencies_hz": (shaft_bins * bin_hz).tolist(),
@@ -463,7 +407,7 @@ def _std(x: np.ndarray, ddof: int) -> float:
 
 
 def time_domain_indicators(
-    signals: xr.Dataset, residuals: xr.Dataset, settings: Mapping[str, Any] | None = None
+    signals: xr.Dataset, residuals: xr.Dataset, settings: AnalysisSettings
 ) -> xr.Dataset:
     """Time-domain indicators of the original signal and both residuals, every crack level.
 
@@ -504,11 +448,11 @@ def time_domain_indicators(
     * ``indicator_change`` is ``100 (value - reference) / reference`` (Figure 5.1) for every
       indicator except FGP and FGP1, which are percentages already: their change is their value.
     """
-    cfg = resolve_settings(settings)
+    cfg = settings
     sets = crack_level_sets(signals, cfg)
     ref_m2 = _reference_index(sets)
-    k = float(cfg["threshold_sigma"])
-    ddof = int(cfg["std_ddof"])
+    k = float(cfg.threshold_sigma)
+    ddof = int(cfg.std_ddof)
     records = {
         "original": _signal(signals, cfg).to_numpy(),
         "residual_method1": residuals["residual_method1"].transpose("crack_level", "time"),
@@ -624,9 +568,7 @@ def time_domain_indicators(
 
 
 # --- frequency domain (section 5.3) ------------------------------------------------------------
-def frequency_domain_indicators(
-    signals: xr.Dataset, settings: Mapping[str, Any] | None = None
-) -> xr.Dataset:
+def frequency_domain_indicators(signals: xr.Dataset, settings: AnalysisSettings) -> xr.Dataset:
     """Spectra, spectral kurtosis and the frequency-domain FGP (thesis section 5.3).
 
     Parameters
@@ -646,7 +588,7 @@ def frequency_domain_indicators(
         ``baseline_mean`` and ``baseline_std`` [m] (frequency), Figure 5.11; ``frequency_fgp``
         [percent] (crack_level), Figure 5.12.
     """
-    cfg = resolve_settings(settings)
+    cfg = settings
     sets = crack_level_sets(signals, cfg)
     x = _signal(signals, cfg)
     fs, _, _ = _frequencies(signals)
@@ -655,8 +597,8 @@ def frequency_domain_indicators(
     freq = np.fft.rfftfreq(n, 1 / fs)[: mag.shape[-1]]
     baseline = sets["baseline_member"].to_numpy()
     sk_members = sets["spectral_kurtosis_member"].to_numpy()
-    k = float(cfg["threshold_sigma"])
-    mean, std = ind.baseline_statistics(mag[baseline], ddof=int(cfg["std_ddof"]))
+    k = float(cfg.threshold_sigma)
+    mean, std = ind.baseline_statistics(mag[baseline], ddof=int(cfg.std_ddof))
     ffgp = ind.frequency_domain_fgp(mag, mean, std, k=k)
     units = x.attrs.get("units", "m")
     fdim = ("frequency",)
@@ -672,7 +614,7 @@ def frequency_domain_indicators(
                 mag,
                 {
                     "units": units,
-                    "long_name": f"FFT magnitude |X(k)| of {cfg['signal_variable']} "
+                    "long_name": f"FFT magnitude |X(k)| of {cfg.signal_variable} "
                     "(eq 2.8, unnormalized, DC kept)",
                 },
             ),
@@ -708,7 +650,7 @@ def frequency_domain_indicators(
                 {
                     "units": units,
                     "long_name": "baseline standard deviation sigma_0 per bin (Figure 5.11)",
-                    "ddof": int(cfg["std_ddof"]),
+                    "ddof": int(cfg.std_ddof),
                 },
             ),
             "frequency_fgp": (
@@ -726,7 +668,7 @@ def frequency_domain_indicators(
 
 
 def indicator_dataset(
-    signals: xr.Dataset, residuals: xr.Dataset, settings: Mapping[str, Any] | None = None
+    signals: xr.Dataset, residuals: xr.Dataset, settings: AnalysisSettings
 ) -> xr.Dataset:
     """The ``indicators.nc`` stage: time- and frequency-domain indicators merged.
 
@@ -745,7 +687,7 @@ def indicator_dataset(
         :func:`time_domain_indicators` and :func:`frequency_domain_indicators` merged, with
         the settings recorded in the attributes.
     """
-    cfg = resolve_settings(settings)
+    cfg = settings
     out = xr.merge(
         [
             time_domain_indicators(signals, residuals, cfg),
@@ -756,24 +698,24 @@ def indicator_dataset(
         combine_attrs="no_conflicts",
     )
     fs, fm, f1 = _frequencies(signals)
-    det = cfg["detection"]
+    det = cfg.detection
     out.attrs.update(
         {
             "title": "condition indicators (thesis chapter 5)",
-            "signal_variable": cfg["signal_variable"],
+            "signal_variable": cfg.signal_variable,
             "sample_rate": fs,
             "mesh_frequency": fm,
             "shaft_frequency": f1,
-            "n_mesh_harmonics": cfg["n_mesh_harmonics"],
-            "n_shaft_harmonics": cfg["n_shaft_harmonics"],
-            "method1_variant": cfg["method1_variant"],
-            "remove_mean": int(cfg["remove_mean"]),
-            "baseline_levels_percent": [float(p) for p in cfg["baseline_levels_percent"]],
-            "threshold_sigma": float(cfg["threshold_sigma"]),
-            "std_ddof": int(cfg["std_ddof"]),
-            "detection_change_percent": float(det["change_percent"]),
-            "detection_fgp_percent": float(det["fgp_percent"]),
-            "detection_frequency_fgp_percent": float(det["frequency_fgp_percent"]),
+            "n_mesh_harmonics": cfg.n_mesh_harmonics,
+            "n_shaft_harmonics": cfg.n_shaft_harmonics,
+            "method1_variant": cfg.method1_variant,
+            "remove_mean": int(cfg.remove_mean),
+            "baseline_levels_percent": [float(p) for p in cfg.baseline_levels_percent],
+            "threshold_sigma": float(cfg.threshold_sigma),
+            "std_ddof": int(cfg.std_ddof),
+            "detection_change_percent": float(det.change_percent),
+            "detection_fgp_percent": float(det.fgp_percent),
+            "detection_frequency_fgp_percent": float(det.frequency_fgp_percent),
         }
     )
     return out
@@ -788,9 +730,7 @@ def _first_sustained(beyond: np.ndarray) -> int | None:
     return 0 if failing.size == 0 else int(failing[-1] + 1)
 
 
-def detection_table(
-    indicators: xr.Dataset, settings: Mapping[str, Any] | None = None
-) -> list[dict[str, Any]]:
+def detection_table(indicators: xr.Dataset, settings: AnalysisSettings) -> list[dict[str, Any]]:
     """Earliest crack level from which each indicator stays beyond its threshold.
 
     For each signal and indicator the criterion is evaluated at the cracked trend levels (the
@@ -829,8 +769,8 @@ def detection_table(
         ``first_level_percent`` (float or None), ``crack_id`` (str or None) and
         ``measure_at_first_level_percent`` (the compared quantity there: change or rise).
     """
-    cfg = resolve_settings(settings)
-    det = cfg["detection"]
+    cfg = settings
+    det = cfg.detection
     levels_all = indicators["crack_level"].to_numpy()
     trend = indicators["trend_level"].to_numpy() & (levels_all > 0)
     levels = levels_all[trend]
@@ -849,16 +789,16 @@ def detection_table(
             if np.all(np.isnan(change[trend])):
                 continue
             if indicator in PERCENT_INDICATORS:
-                thr = float(det["fgp_percent"])
+                thr = float(det.fgp_percent)
                 measure = change - change[i_ref]
                 criterion = f"value - reference value > {thr:g} percentage points"
             else:
-                thr = float(det["change_percent"])
+                thr = float(det.change_percent)
                 measure = np.abs(change)
                 criterion = f"|change| > {thr:g} %"
             series.append((signal, indicator, measure[trend], criterion, thr, ref))
     if "frequency_fgp" in indicators:
-        thr = float(det["frequency_fgp_percent"])
+        thr = float(det.frequency_fgp_percent)
         values = indicators["frequency_fgp"].to_numpy()
         series.append(
             (

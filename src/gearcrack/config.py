@@ -1,59 +1,56 @@
-"""From validated configuration dictionaries to model objects.
+"""From validated configuration to the objects the science modules use, and the physical checks.
 
-The workflow validates ``config/config.yaml`` and each gearbox file against the JSON schemas in
-``workflow/schemas/`` first; these functions then build the objects the science modules use
-and run the physical checks that a schema cannot express.
+:mod:`gearcrack.settings` checks a configuration against the packaged schemas and types it;
+this module loads the gearbox file, builds the :class:`GearPair`, the crack grid and the
+:class:`Study`, and runs the checks a schema cannot express (an undercut pinion, a record
+shorter than a revolution, an unstable model, ...), each error naming the key and the reason.
+
+Entry points: :func:`load_workflow` (the Snakefile: every study ``config.yaml`` lists),
+:func:`load_study` (one study of a configuration file, e.g. from Python) and
+:func:`build_study` (one study from plain dictionaries, e.g. a point of a parameter sweep).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
-import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from gearcrack.geometry import GearPair, module_from_diametral_pitch
+from gearcrack.settings import (
+    ConfigError,
+    CrackSettings,
+    DynamicsSettings,
+    RecordSettings,
+    StageSettings,
+    StudySettings,
+    from_mapping,
+    load_yaml,
+    schema_errors,
+)
 from gearcrack.stiffness import Crack
 
-
-class _Loader(yaml.SafeLoader):
-    """YAML loader that reads 2.068e11 as a number (YAML 1.2), not as a string (YAML 1.1)."""
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
-class ConfigError(ValueError):
-    """A user's configuration that cannot be run; the message names the field and the reason."""
+__all__ = [
+    "ConfigError",
+    "CrackLevel",
+    "Study",
+    "build_study",
+    "check_gearbox",
+    "crack_grid",
+    "gear_pair",
+    "gearbox_model",
+    "load_gearbox",
+    "load_study",
+    "load_workflow",
+    "load_yaml",
+    "study_settings",
+]
 
 
-def load_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping, with a :class:`ConfigError` naming the file if it is not one."""
-    path = Path(path)
-    try:
-        data = yaml.load(path.read_text(), Loader=_Loader)  # noqa: S506 (safe loader)
-    except FileNotFoundError as err:
-        raise ConfigError(f"{path}: file not found") from err
-    except yaml.YAMLError as err:
-        raise ConfigError(f"{path}: not valid YAML ({err})") from err
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: expected a mapping of keys to values at the top level")
-    return data
-
-
-def gear_pair(gearbox: dict[str, Any]) -> GearPair:
+def gear_pair(gearbox: Mapping[str, Any]) -> GearPair:
     """The :class:`GearPair` of a gearbox file (module taken from ``module_m`` or pitch)."""
     gp, material = gearbox["gear_pair"], gearbox["material"]
     if "module_m" in gp:
@@ -68,7 +65,7 @@ def gear_pair(gearbox: dict[str, Any]) -> GearPair:
         face_width=float(gp["face_width_m"]),
         youngs_modulus=float(material["youngs_modulus_pa"]),
         poisson_ratio=float(material["poisson_ratio"]),
-        addendum_coefficient=float(gp.get("addendum_coefficient", 1.0)),
+        addendum_coefficient=float(gp["addendum_coefficient"]),
     )
 
 
@@ -98,23 +95,20 @@ def crack_from_length(pair: GearPair, total: float, angle: float) -> Crack:
     return Crack(q1=q1_max, q2=total - q1_max, angle=angle)
 
 
-def crack_grid(pair: GearPair, crack_settings: dict[str, Any]) -> list[CrackLevel]:
+def crack_grid(pair: GearPair, crack: CrackSettings) -> list[CrackLevel]:
     """The study's crack levels, healthy first, sorted by crack length (section 3.2).
 
     q1 grows in ``q1_step_m`` steps up to q1_max (eq 3.26), then the crack turns and q2 grows
     in ``q2_step_m`` steps up to ``q2_max_fraction`` q1_max; ``extra_levels_percent`` adds
     levels given as percent of the full crack length 2 q1_max (NOTES item 9).
     """
-    angle = math.radians(crack_settings["angle_deg"])
+    angle = math.radians(crack.angle_deg)
     q1_max = pair.q1_max(angle)
     full = pair.full_crack_length(angle)
     lengths = [0.0]
-    lengths += _steps(crack_settings["q1_step_m"], q1_max)
-    lengths += [
-        q1_max + q2
-        for q2 in _steps(crack_settings["q2_step_m"], crack_settings["q2_max_fraction"] * q1_max)
-    ]
-    lengths += [p / 100 * full for p in crack_settings.get("extra_levels_percent", [])]
+    lengths += _steps(crack.q1_step_m, q1_max)
+    lengths += [q1_max + q2 for q2 in _steps(crack.q2_step_m, crack.q2_max_fraction * q1_max)]
+    lengths += [p / 100 * full for p in crack.extra_levels_percent]
     levels = {}
     for total in sorted(lengths):
         level = CrackLevel(
@@ -137,84 +131,54 @@ def _steps(step: float, maximum: float) -> list[float]:
 
 @dataclass(frozen=True)
 class Study:
-    """A study's validated settings, its gearbox file's content and the objects built from them."""
+    """A study's validated settings, its gearbox file's content and the objects built from them.
+
+    ``warnings`` are the legal but suspicious inputs, each naming its consequence.
+    """
 
     name: str
-    settings: dict[str, Any]
+    settings: StudySettings
     gearbox: dict[str, Any]
     pair: GearPair
-    levels: list[CrackLevel]
+    levels: tuple[CrackLevel, ...]
+    warnings: tuple[str, ...]
 
     @property
     def crack_ids(self) -> list[str]:
         """Ids of the crack levels, healthy first."""
         return [level.id for level in self.levels]
 
+    def sections_json(self, sections) -> dict[str, Any]:
+        """The settings sections ``sections`` as JSON (a stage's params)."""
+        return self.settings.sections_json(self.gearbox, sections)
 
-def schema_errors(data: dict[str, Any], schema_path: str | Path, source: str) -> list[str]:
-    """Messages ``source: key.path: reason`` for every violation of a JSON schema (YAML file).
-
-    Missing optional keys are filled in ``data`` with the schema's defaults.
-    """
-    import jsonschema  # noqa: PLC0415 (only needed when loading a workflow configuration)
-
-    schema = load_yaml(schema_path)
-    base = jsonschema.Draft202012Validator
-    check_properties = base.VALIDATORS["properties"]
-
-    def fill_defaults(validator, properties, instance, schema):
-        if isinstance(instance, dict):
-            for key, sub in properties.items():
-                if isinstance(sub, dict) and "default" in sub:
-                    instance.setdefault(key, sub["default"])
-        yield from check_properties(validator, properties, instance, schema)
-
-    validator = jsonschema.validators.extend(base, {"properties": fill_defaults})(schema)
-    messages = []
-    for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
-        where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-        messages.append(f"{source}: {where}: {error.message}")
-    return messages
+    def stage(self, sections) -> StageSettings:
+        """The typed settings sections ``sections``, as a workflow stage receives them."""
+        return StageSettings.from_json(self.name, self.sections_json(sections))
 
 
-def check_config(data: dict[str, Any], source: str, schema_path: str | Path) -> None:
-    """Raise :class:`ConfigError` listing every schema violation of ``data``."""
-    problems = schema_errors(data, schema_path, source)
-    if problems:
-        raise ConfigError("\n".join(problems))
-
-
+# --- loading ------------------------------------------------------------------------------------
 def load_workflow(
     workflow_config: dict[str, Any], root: str | Path
 ) -> tuple[dict[str, Study], list[str]]:
-    """The workflow's entry point: check ``config.yaml``'s content and load every listed study.
+    """The Snakefile's entry point: check ``config.yaml``'s content, load every listed study.
 
-    Returns the studies and the warnings; raises :class:`ConfigError` with every problem.
-    """
-    root = Path(root)
-    check_config(workflow_config, "config", root / "workflow/schemas/config.schema.yaml")
-    warnings: list[str] = []
-    return load_studies(workflow_config, root, "workflow/schemas", warnings), warnings
+    The configuration is validated once against the packaged schema (which fills the
+    defaults in ``workflow_config``), each listed study's gearbox file once against its schema.
 
-
-def load_studies(
-    workflow_config: dict[str, Any],
-    root: str | Path,
-    schema_dir: str | Path,
-    warnings: list[str] | None = None,
-) -> dict[str, Study]:
-    """Load, validate and check every study listed in ``studies``.
-
-    Legal but suspicious inputs are appended to ``warnings`` (when given), each naming its
-    consequence.
+    Returns
+    -------
+    studies, warnings
+        The studies by name, and the warnings (``study: consequence``).
 
     Raises
     ------
     ConfigError
         With one line per problem, each naming the file, the key and the reason.
     """
-    root = Path(root)
-    problems: list[str] = []
+    problems = schema_errors(workflow_config, "config", "config")
+    if problems:
+        raise ConfigError("\n".join(problems))
     studies: dict[str, Study] = {}
     for name in workflow_config["studies"]:
         if name not in workflow_config["study_settings"]:
@@ -223,62 +187,145 @@ def load_studies(
                 f"config: studies: '{name}' is not defined in study_settings (defined: {known})"
             )
             continue
-        settings = workflow_config["study_settings"][name]
-        where = f"config: study_settings.{name}"
+        data = workflow_config["study_settings"][name]
         try:
-            gearbox = load_yaml(root / settings["gearbox"])
+            gearbox = load_yaml(Path(root) / data["gearbox"])
         except ConfigError as err:
-            problems.append(f"{where}.gearbox: {err}")
-            continue
-        found = schema_errors(
-            gearbox, Path(root) / schema_dir / "gearbox.schema.yaml", settings["gearbox"]
-        )
-        if found:
-            problems += found
-            continue
-        pair = gear_pair(gearbox)
-        physical = [f"{settings['gearbox']}: gear_pair: {p}" for p in pair.problems()]
-        if physical:
-            problems += physical
+            problems.append(f"config: study_settings.{name}.gearbox: {err}")
             continue
         try:
-            levels = crack_grid(pair, settings["crack"])
+            gearbox = check_gearbox(gearbox, data["gearbox"])
+            studies[name] = build_study(name, from_mapping(StudySettings, data), gearbox)
         except ConfigError as err:
-            problems.append(f"{where}.{err}")
-            continue
-        study = Study(name, settings, gearbox, pair, levels)
-        try:
-            whole_revolutions(settings["record"], shaft_frequency(gearbox))
-        except ValueError as err:
-            problems.append(f"{where}.record.whole_revolutions: {err}")
-            continue
-        errors, cautions = study_problems(study)
-        problems += [f"{where}.{e}" for e in errors]
-        if warnings is not None:
-            warnings += [f"{name}: {c}" for c in cautions]
-        if not errors:
-            studies[name] = study
+            problems += str(err).splitlines()
     if problems:
         raise ConfigError("\n".join(problems))
-    return studies
+    warnings = [f"{name}: {w}" for name, study in studies.items() for w in study.warnings]
+    return studies, warnings
 
 
+def load_study(config_path: str | Path, name: str, *, root: str | Path | None = None) -> Study:
+    """One study of a workflow configuration file, validated (the packaged defaults filled).
+
+    Parameters
+    ----------
+    config_path
+        The configuration, e.g. ``config/config.yaml``.
+    name
+        A key of its ``study_settings`` (it need not be listed in ``studies``).
+    root
+        Directory the study's gearbox path is relative to (the workflow's working
+        directory); default the current directory.
+
+    Raises
+    ------
+    ConfigError
+        Naming every problem of the configuration or the study.
+    """
+    workflow_config = load_yaml(config_path)
+    workflow_config["studies"] = [name]
+    studies, _ = load_workflow(workflow_config, Path.cwd() if root is None else root)
+    return studies[name]
+
+
+def study_settings(data: dict[str, Any], where: str) -> StudySettings:
+    """One study's settings from a plain dictionary (defaults filled in ``data``).
+
+    For a study that is not a block of ``config.yaml``, e.g. a point of a parameter sweep:
+    ``where`` starts every message (``config: sweep_settings.speed.points[3]``).
+    """
+    problems = schema_errors(data, "config", where, "#/$defs/study")
+    if problems:
+        raise ConfigError("\n".join(problems))
+    return from_mapping(StudySettings, data)
+
+
+def load_gearbox(path: str | Path, source: str | None = None) -> dict[str, Any]:
+    """A gearbox file's content, checked against its schema with the defaults filled."""
+    source = str(path) if source is None else source
+    return check_gearbox(load_yaml(path), source)
+
+
+def check_gearbox(gearbox: dict[str, Any], source: str) -> dict[str, Any]:
+    """``gearbox`` checked against the gearbox schema (defaults filled in place) and returned.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key and the reason of every violation.
+    """
+    problems = schema_errors(gearbox, "gearbox", source)
+    if problems:
+        raise ConfigError("\n".join(problems))
+    return gearbox
+
+
+def build_study(
+    name: str, settings: StudySettings, gearbox: Mapping[str, Any], *, where: str | None = None
+) -> Study:
+    """A study from validated settings and a validated gearbox, with the physical checks.
+
+    ``where`` starts the messages of the settings' errors (default
+    ``config: study_settings.<name>``); the gearbox's name them by ``settings.gearbox_file``.
+    With ``record.whole_revolutions`` the record is shortened first
+    (:func:`whole_revolution_duration`).
+
+    Raises
+    ------
+    ConfigError
+        With one line per problem.
+    """
+    where = f"config: study_settings.{name}" if where is None else where
+    box = settings.gearbox_file
+    gearbox = dict(gearbox)
+    pair = gear_pair(gearbox)
+    physical = [f"{box}: gear_pair: {p}" for p in pair.problems()]
+    if physical:
+        raise ConfigError("\n".join(physical))
+    try:
+        levels = tuple(crack_grid(pair, settings.crack))
+    except ConfigError as err:
+        raise ConfigError(f"{where}.{err}") from None
+    try:
+        duration = whole_revolution_duration(settings.record, shaft_frequency(gearbox))
+    except ValueError as err:
+        raise ConfigError(f"{where}.record.whole_revolutions: {err}") from None
+    record = dataclasses.replace(settings.record, duration_s=duration)
+    settings = dataclasses.replace(settings, record=record)
+    study = Study(name, settings, gearbox, pair, levels, ())
+    errors, warnings = study_problems(study)
+    if errors:
+        raise ConfigError("\n".join(e if e.startswith(box) else f"{where}.{e}" for e in errors))
+    return dataclasses.replace(study, warnings=tuple(warnings))
+
+
+# --- physical checks ------------------------------------------------------------------------------
 def study_problems(study: Study) -> tuple[list[str], list[str]]:
     """Physical errors and warnings of a study that its schema cannot express.
 
     Errors are ``key.path: reason`` relative to the study's settings, or start with the
     gearbox file's name; warnings name the consequence.
     """
-    settings, pair, gearbox = study.settings, study.pair, study.gearbox
     errors: list[str] = []
     warnings: list[str] = []
-    box = settings["gearbox"]
-    angle = math.radians(settings["crack"]["angle_deg"])
+    for check in (_crack_problems, _record_problems, _fourier_problems, _noise_problems):
+        found, cautions = check(study)
+        errors += found
+        warnings += cautions
+    errors += _stability_problems(study)
+    warnings += _torque_warnings(study)
+    return errors, warnings
+
+
+def _crack_problems(study: Study) -> tuple[list[str], list[str]]:
+    """Cracks that sever the tooth, leave its flank, or sit on a tooth the pinion lacks."""
+    crack, pair = study.settings.crack, study.pair
+    angle = math.radians(crack.angle_deg)
     q1_max = pair.q1_max(angle)
     deepest = max(level.crack.q2 for level in study.levels)
+    errors, warnings = [], []
     cracks = [("crack", deepest)] + [
-        (f"crack.sample_cracks_m[{i}]", q2)
-        for i, (_, q2) in enumerate(settings["crack"].get("sample_cracks_m", []))
+        (f"crack.sample_cracks_m[{i}]", q2) for i, (_, q2) in enumerate(crack.sample_cracks_m)
     ]
     for key, q2 in cracks:
         if q2 >= q1_max:
@@ -293,24 +340,30 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             "tooth flank; the model (like the thesis's) tracks only the crack's depth across "
             "the tooth, h_c2 = q2 sin(nu), not its height, so it still runs"
         )
-    for i, (q1, q2) in enumerate(settings["crack"].get("sample_cracks_m", [])):
+    for i, (q1, q2) in enumerate(crack.sample_cracks_m):
         if q2 == 0 and q1 > q1_max:
             errors.append(
                 f"crack.sample_cracks_m[{i}]: q1 = {q1 * 1e3:.2f} mm exceeds q1_max = "
                 f"{q1_max * 1e3:.2f} mm (give q2 > 0 for a longer crack)"
             )
-    if settings["crack"].get("cracked_tooth", 0) >= pair.n_pinion:
+    if crack.cracked_tooth >= pair.n_pinion:
         errors.append(
-            f"crack.cracked_tooth: {settings['crack']['cracked_tooth']} is not a tooth of a "
+            f"crack.cracked_tooth: {crack.cracked_tooth} is not a tooth of a "
             f"{pair.n_pinion}-tooth pinion (0 to {pair.n_pinion - 1})"
         )
-    f1 = shaft_frequency(gearbox)
-    fm = pair.n_pinion * f1
-    record = settings["record"]
-    fs = record["sample_rate_hz"]
-    if record["duration_s"] < 1 / f1:
+    return errors, warnings
+
+
+def _record_problems(study: Study) -> tuple[list[str], list[str]]:
+    """A record shorter than a revolution, under-sampled, or not whole in samples."""
+    record = study.settings.record
+    f1 = shaft_frequency(study.gearbox)
+    fm = study.pair.n_pinion * f1
+    fs = record.sample_rate_hz
+    errors, warnings = [], []
+    if record.duration_s < 1 / f1:
         errors.append(
-            f"record.duration_s: {record['duration_s']} s is shorter than one shaft revolution "
+            f"record.duration_s: {record.duration_s} s is shorter than one shaft revolution "
             f"(1/f1 = {1 / f1:.4g} s): a once-per-revolution crack would be missed"
         )
     if fm >= fs / 2:
@@ -318,44 +371,61 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             f"record.sample_rate_hz: {fs} Hz does not resolve the mesh frequency "
             f"f_m = {fm:.4g} Hz (Nyquist {fs / 2:.4g} Hz)"
         )
-    samples = record["duration_s"] * fs
+    samples = record.duration_s * fs
     if not math.isclose(samples, round(samples), abs_tol=1e-6):
         errors.append(f"record: duration_s x sample_rate_hz = {samples:g} is not a whole number")
-    revolutions = record["duration_s"] * f1
+    revolutions = record.duration_s * f1
     if not math.isclose(revolutions, round(revolutions), rel_tol=0, abs_tol=1e-6):
         warnings.append(
             f"the record holds {revolutions:.3f} shaft revolutions, not a whole number: "
             "spectra leak between bins and shaft-order sidebands smear"
         )
-    harmonics = settings["fourier"]
-    samples_per_rev = pair.n_pinion * settings["stiffness"]["samples_per_mesh"]
-    if 2 * harmonics["mesh_harmonics"] + 1 > settings["stiffness"]["samples_per_mesh"]:
-        errors.append(
-            f"fourier.mesh_harmonics: {harmonics['mesh_harmonics']} mesh harmonics need more "
-            f"than {2 * harmonics['mesh_harmonics']} stiffness samples per mesh period "
-            f"(stiffness.samples_per_mesh = {settings['stiffness']['samples_per_mesh']})"
-        )
-    if 2 * harmonics["shaft_harmonics"] + 1 > samples_per_rev:
-        errors.append(
-            f"fourier.shaft_harmonics: {harmonics['shaft_harmonics']} shaft harmonics need more "
-            f"than {2 * harmonics['shaft_harmonics']} stiffness samples per revolution"
-        )
-    errors += _stability_problems(study)
-    operation = gearbox["operation"]
-    balanced = operation["motor_torque_n_m"] * pair.gear_ratio
-    if not math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
-        consequence = (
-            "the drive decelerates uniformly (dynamics.torque: as_printed adds its d'Alembert "
-            "loads, changing the transmitted load)"
-            if settings["dynamics"]["torque"] == "as_printed"
-            else "dynamics.torque: balanced replaces it by M1 N2/N1"
-        )
-        warnings.append(
-            f"{box}: operation: load torque {operation['load_torque_n_m']} N m does not balance "
-            f"the motor torque through the ratio {pair.n_gear}/{pair.n_pinion} "
-            f"({balanced:.4g} N m): {consequence}"
-        )
     return errors, warnings
+
+
+def _fourier_problems(study: Study) -> tuple[list[str], list[str]]:
+    """More Fourier harmonics than the stiffness samples can carry."""
+    harmonics, samples = study.settings.fourier, study.settings.stiffness.samples_per_mesh
+    errors = []
+    if 2 * harmonics.mesh_harmonics + 1 > samples:
+        errors.append(
+            f"fourier.mesh_harmonics: {harmonics.mesh_harmonics} mesh harmonics need more "
+            f"than {2 * harmonics.mesh_harmonics} stiffness samples per mesh period "
+            f"(stiffness.samples_per_mesh = {samples})"
+        )
+    if 2 * harmonics.shaft_harmonics + 1 > study.pair.n_pinion * samples:
+        errors.append(
+            f"fourier.shaft_harmonics: {harmonics.shaft_harmonics} shaft harmonics need more "
+            f"than {2 * harmonics.shaft_harmonics} stiffness samples per revolution"
+        )
+    return errors, []
+
+
+def _noise_problems(study: Study) -> tuple[list[str], list[str]]:
+    """Noise settings whose combination the schema cannot check."""
+    from gearcrack import noise_study  # noqa: PLC0415 (keeps the Snakefile light)
+
+    found = noise_study.settings_problems(study.settings.noise, study.settings.record)
+    return [f"noise.{problem}" for problem in found], []
+
+
+def _torque_warnings(study: Study) -> list[str]:
+    """A warning if the gearbox's torques do not balance through the gear ratio."""
+    operation, pair = study.gearbox["operation"], study.pair
+    balanced = operation["motor_torque_n_m"] * pair.gear_ratio
+    if math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
+        return []
+    consequence = (
+        "the drive decelerates uniformly (dynamics.torque: as_printed adds its d'Alembert "
+        "loads, changing the transmitted load)"
+        if study.settings.dynamics.torque == "as_printed"
+        else "dynamics.torque: balanced replaces it by M1 N2/N1"
+    )
+    return [
+        f"{study.settings.gearbox_file}: operation: load torque {operation['load_torque_n_m']} "
+        f"N m does not balance the motor torque through the ratio {pair.n_gear}/{pair.n_pinion}"
+        f" ({balanced:.4g} N m): {consequence}"
+    ]
 
 
 def _stability_problems(study: Study) -> list[str]:
@@ -364,19 +434,19 @@ def _stability_problems(study: Study) -> list[str]:
     from gearcrack.stiffness import mesh_stiffness  # noqa: PLC0415
 
     _, k = mesh_stiffness(study.pair, [Crack(0.0, 0.0, math.pi / 4)], samples_per_mesh=20)
-    system = linear_system(gearbox_model(study.gearbox, study.pair, study.settings["dynamics"]))
+    system = linear_system(gearbox_model(study.gearbox, study.pair, study.settings.dynamics))
     rate = system.growth_rate(float(k.mean()))
     if rate < 0:
         return []
     return [
-        f"dynamics.mesh_force_sign: with '{study.settings['dynamics']['mesh_force_sign']}' the "
-        f"model of {study.settings['gearbox']} is unstable (a mode grows at {rate:.3g} 1/s at "
+        f"dynamics.mesh_force_sign: with '{study.settings.dynamics.mesh_force_sign}' the "
+        f"model of {study.settings.gearbox_file} is unstable (a mode grows at {rate:.3g} 1/s at "
         "the mean mesh stiffness): the printed sign makes the mesh force non-conservative, "
         "which only strong damping (like the thesis's Table 4.1) keeps stable; use 'newton'"
     ]
 
 
-def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, Any]):
+def gearbox_model(gearbox: Mapping[str, Any], pair: GearPair, dynamics: DynamicsSettings):
     """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings."""
     from gearcrack.dynamics import GearboxModel  # noqa: PLC0415 (keeps the Snakefile light)
 
@@ -402,12 +472,12 @@ def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, A
         mesh_damping_factor=gearbox["mesh"]["damping_factor_s"],
         motor_torque=operation["motor_torque_n_m"],
         load_torque=operation["load_torque_n_m"],
-        mesh_force_sign=dynamics["mesh_force_sign"],
-        torque=dynamics["torque"],
+        mesh_force_sign=dynamics.mesh_force_sign,
+        torque=dynamics.torque,
     )
 
 
-def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
+def resolve_masses(gearbox: Mapping[str, Any], pair: GearPair) -> dict[str, float]:
     """The six masses and inertias, given or derived from ``density_kg_per_m3``.
 
     Derived: pinion and gear are solid steel discs of their pitch radius r and the face width
@@ -426,8 +496,8 @@ def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
     return masses
 
 
-def whole_revolutions(record: dict[str, Any], shaft_frequency_hz: float) -> None:
-    """With ``record.whole_revolutions``, shorten ``duration_s`` to whole shaft revolutions.
+def whole_revolution_duration(record: RecordSettings, shaft_frequency_hz: float) -> float:
+    """``record.duration_s``, shortened to whole shaft revolutions with ``whole_revolutions``.
 
     The longest record within the given duration that holds an integer number of revolutions
     and an integer number of samples (:func:`gearcrack.tsa.whole_revolution_record`), so that
@@ -435,19 +505,19 @@ def whole_revolutions(record: dict[str, Any], shaft_frequency_hz: float) -> None
     remark at the end of ch. 5); where the sample rate allows no such record, whole
     revolutions to within half a sample.
     """
-    if not record.get("whole_revolutions", False):
-        return
+    if not record.whole_revolutions:
+        return record.duration_s
     from gearcrack.tsa import whole_revolution_record  # noqa: PLC0415
 
-    args = (record["duration_s"], shaft_frequency_hz, record["sample_rate_hz"])
+    args = (record.duration_s, shaft_frequency_hz, record.sample_rate_hz)
     try:
         samples, _ = whole_revolution_record(*args)
     except ValueError:
         # fs / f1 admits no exact record this short: whole revolutions to half a sample.
         samples, _ = whole_revolution_record(*args, exact=False)
-    record["duration_s"] = samples / record["sample_rate_hz"]
+    return samples / record.sample_rate_hz
 
 
-def shaft_frequency(gearbox: dict[str, Any]) -> float:
+def shaft_frequency(gearbox: Mapping[str, Any]) -> float:
     """Input shaft frequency f_1 [Hz]."""
     return float(gearbox["operation"]["input_speed_hz"])

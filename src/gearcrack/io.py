@@ -1,48 +1,17 @@
-"""Writing results: CF-style attributes, provenance, deterministic NetCDF and PNG files."""
+"""Writing results: deterministic NetCDF (written whole or not at all), PNG and CSV files.
+
+The provenance attributes of a file come from :meth:`gearcrack.settings.StageSettings.provenance`.
+"""
 
 from __future__ import annotations
 
 import csv
-import hashlib
-import json
 import os
-import subprocess
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import xarray as xr
-
-from gearcrack import __version__
-
-
-def config_hash(settings: Any) -> str:
-    """SHA-256 of the settings as canonical JSON: equal settings give equal hashes."""
-    canonical = json.dumps(settings, sort_keys=True, separators=(",", ":"), default=str)
-    return hashlib.sha256(canonical.encode()).hexdigest()
-
-
-def git_commit() -> str:
-    """The commit of the working tree the code runs from, or ``unknown`` outside git."""
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True
-        )
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-    return out.stdout.strip()
-
-
-def provenance(settings: Any, study: str) -> dict[str, str]:
-    """Global attributes recording what produced a file (never a wall-clock time)."""
-    return {
-        "study": study,
-        "gearcrack_version": __version__,
-        "git_commit": git_commit(),
-        "config_sha256": config_hash(settings),
-        "Conventions": "CF-1.10",
-    }
 
 
 def write_netcdf(dataset: xr.Dataset, path: str | Path) -> None:

@@ -43,7 +43,7 @@ healthy realizations (``2 / alpha - 1`` for ``"both"``), otherwise it lies beyon
 value.  The defaults, 100 realizations at ``false_alarm = 0.02``, meet the two-sided bound
 (99); ``false_alarm = 0.01`` would need 199 realizations and twice the run time.
 
-Settings (``noise`` block of a study; :data:`DEFAULT_SETTINGS`):
+Settings (:class:`gearcrack.settings.NoiseSettings`, the ``noise`` block of a study):
 
 ``snr_db``
     SNRs [dB] of the study, ``20 log10(healthy AC RMS / noise std)``; ``.inf`` means no noise.
@@ -69,11 +69,11 @@ Method 1 variant, the baseline levels and ``threshold_sigma`` / ``std_ddof`` of 
 
 from __future__ import annotations
 
-import copy
 import json
 import math
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, fields
 from pathlib import Path
 from typing import Any
 
@@ -83,36 +83,19 @@ import xarray as xr
 from gearcrack import analysis as an
 from gearcrack import io, noise
 from gearcrack import tsa as tsa_mod
+from gearcrack.settings import AnalysisSettings, NoiseSettings, RecordSettings
 
 __all__ = [
-    "DEFAULT_SETTINGS",
     "SIGNAL_NAMES",
     "indicator_directions",
     "nearest_snr",
     "noise_dataset",
     "noise_detection_table",
-    "resolve_settings",
+    "rising_indicators",
+    "settings_problems",
     "write_noise_detection_csv",
     "write_noise_detection_markdown",
 ]
-
-DEFAULT_SETTINGS: dict[str, Any] = {
-    "snr_db": [40.0, 20.0, 10.0, 0.0],
-    "realizations": 100,
-    "seed": 20261214,
-    "noise_model": "white",
-    "band_hz": None,
-    "method2_reference": "record",
-    "reference_records": 1,
-    "tsa_method": "fourier",
-    "false_alarm": 0.02,
-    "required_probability": 0.9,
-    "threshold": "quantile",
-    "rising_indicators": ["fgp", "fgp1", "frequency_fgp"],
-    "example_levels_percent": [0.0, 20.0, 40.0, 60.0, 80.0],
-    "figure_snr_db": 20.0,
-}
-"""Default noise settings (see the module docstring)."""
 
 SIGNAL_NAMES = {
     "original": "original signal",
@@ -139,122 +122,62 @@ _LONG_NAMES = {
     "m8a": "M8A of the difference signal (Zakrajsek 1993)",
     "frequency_fgp": "frequency-domain FGP of the original signal (section 5.3)",
 }
-_MODELS = ("white", "bandlimited")
-_M2_REFERENCES = ("record", "synchronous")
-_TSA_METHODS = ("fourier", "cubic", "linear")
-_THRESHOLDS = ("quantile", "gaussian")
 _LEVEL = "crack_level"
 
 
 # --- settings --------------------------------------------------------------------------------
-def _number_list(value: Any, name: str) -> list[float]:
-    if isinstance(value, str) or not isinstance(value, Sequence) or len(value) == 0:
-        raise ValueError(f"noise.{name} must be a non-empty list of numbers, got {value!r}")
-    out = []
-    for v in value:
-        if isinstance(v, bool) or not isinstance(v, int | float):
-            raise ValueError(f"noise.{name} must hold numbers, got {v!r}")
-        out.append(float(v))
-    return out
+# Indicators that count exceedances of a healthy band: only a rise means a fault.
+_RISING = ("fgp", "fgp1", "frequency_fgp")
 
 
-def _integer(value: Any, name: str, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ValueError(f"noise.{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
+def rising_indicators(settings: NoiseSettings) -> list[str]:
+    """The indicators tested one-sided (up), in indicator order; the others both ways."""
+    rising = _RISING if settings.rising_indicators is None else settings.rising_indicators
+    return [i for i in noise.NOISY_INDICATORS if i in rising]
 
 
-def _choice(value: Any, name: str, options: Sequence[str]) -> str:
-    if value not in options:
-        raise ValueError(f"noise.{name} must be one of {tuple(options)}, got {value!r}")
-    return str(value)
-
-
-def _tail(cfg: Mapping[str, Any]) -> float:
-    """Probability in one tail of the strictest threshold of the study."""
-    both = any(d == "both" for d in indicator_directions(cfg).values())
-    return cfg["false_alarm"] / 2 if both else cfg["false_alarm"]
-
-
-def resolve_settings(settings: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The noise settings with :data:`DEFAULT_SETTINGS` filled in for missing keys.
-
-    Parameters
-    ----------
-    settings
-        Partial or complete settings (the study's ``noise`` block); None for the defaults.
-
-    Returns
-    -------
-    dict
-        Complete, checked settings (numbers as floats, lists as lists).
-
-    Raises
-    ------
-    ValueError
-        For an unknown key or an invalid value, including too few realizations for the
-        false-alarm rate (``1 / alpha - 1``, ``2 / alpha - 1`` for a two-sided threshold).
-    """
-    out = copy.deepcopy(DEFAULT_SETTINGS)
-    given = dict(settings or {})
-    unknown = set(given) - set(out)
-    if unknown:
-        raise ValueError(f"unknown noise settings: {sorted(unknown)}")
-    out.update(copy.deepcopy(given))
-    snrs = _number_list(out["snr_db"], "snr_db")
-    if any(math.isnan(s) or s == -math.inf for s in snrs):
-        raise ValueError(f"noise.snr_db must be numbers or .inf (no noise), got {snrs}")
-    if len(set(snrs)) != len(snrs):
-        raise ValueError(f"noise.snr_db must not repeat a value, got {snrs}")
-    out["snr_db"] = snrs
-    out["realizations"] = _integer(out["realizations"], "realizations", 1)
-    out["seed"] = _integer(out["seed"], "seed", 0)
-    out["reference_records"] = _integer(out["reference_records"], "reference_records", 1)
-    _choice(out["noise_model"], "noise_model", _MODELS)
-    _choice(out["method2_reference"], "method2_reference", _M2_REFERENCES)
-    _choice(out["tsa_method"], "tsa_method", _TSA_METHODS)
-    _choice(out["threshold"], "threshold", _THRESHOLDS)
-    if out["noise_model"] == "bandlimited":
-        band = _number_list(out["band_hz"] or [], "band_hz")
-        if len(band) != 2 or not 0 <= band[0] < band[1]:
-            raise ValueError(f"noise.band_hz must be [f_lo, f_hi] with 0 <= f_lo < f_hi: {band}")
-        out["band_hz"] = band
-    elif out["band_hz"] is not None:
-        raise ValueError("noise.band_hz is only used with noise_model: bandlimited")
-    alpha = float(out["false_alarm"])
-    if not 0 < alpha < 1:
-        raise ValueError(f"noise.false_alarm must lie in (0, 1), got {out['false_alarm']!r}")
-    out["false_alarm"] = alpha
-    req = float(out["required_probability"])
-    if not 0 < req <= 1:
-        raise ValueError(f"noise.required_probability must lie in (0, 1], got {req!r}")
-    out["required_probability"] = req
-    rising = list(out["rising_indicators"] or [])
-    bad = sorted(set(rising) - set(noise.NOISY_INDICATORS))
-    if bad:
-        raise ValueError(f"noise.rising_indicators: unknown indicators {bad}")
-    out["rising_indicators"] = [i for i in noise.NOISY_INDICATORS if i in rising]
-    out["example_levels_percent"] = _number_list(
-        out["example_levels_percent"], "example_levels_percent"
-    )
-    out["figure_snr_db"] = float(out["figure_snr_db"])
-    if out["threshold"] == "quantile":
-        tail = _tail(out)
-        n_min = math.ceil((1 - tail) / tail - 1e-9)
-        if out["realizations"] < n_min:
-            sided = "two-sided" if tail < alpha else "one-sided"
-            raise ValueError(
-                f"noise.false_alarm = {alpha:g} with a {sided} quantile threshold needs >= "
-                f"{n_min} realizations, got {out['realizations']}: raise noise.realizations "
-                "or noise.false_alarm"
-            )
-    return out
-
-
-def indicator_directions(settings: Mapping[str, Any] | None = None) -> dict[str, str]:
-    """Detection direction of each indicator: ``"up"`` if listed as rising, else ``"both"``."""
-    rising = set((settings or DEFAULT_SETTINGS)["rising_indicators"])
+def indicator_directions(settings: NoiseSettings) -> dict[str, str]:
+    """Detection direction of each indicator: ``"up"`` if rising, else ``"both"``."""
+    rising = set(rising_indicators(settings))
     return {i: ("up" if i in rising else "both") for i in noise.NOISY_INDICATORS}
+
+
+def settings_problems(settings: NoiseSettings, record: RecordSettings) -> list[str]:
+    """What the schema cannot check of the noise settings: ``key: reason`` messages.
+
+    A NaN or ``-inf`` SNR, a band that does not fit the model or the record's Nyquist
+    frequency, an unknown rising indicator, and too few realizations for an empirical-quantile
+    threshold at the false-alarm rate (``1 / alpha - 1``, ``2 / alpha - 1`` two-sided).
+    """
+    problems = []
+    if any(math.isnan(s) or s == -math.inf for s in settings.snr_db):
+        problems.append(f"snr_db: {list(settings.snr_db)}: SNRs are numbers or .inf (no noise)")
+    if settings.noise_model == "bandlimited":
+        lo, hi = settings.band_hz or (math.nan, math.nan)
+        if not 0 <= lo < hi <= record.sample_rate_hz / 2:
+            problems.append(
+                f"band_hz: {settings.band_hz} must be [f_lo, f_hi] with 0 <= f_lo < f_hi <= "
+                f"fs/2 = {record.sample_rate_hz / 2:g} Hz for noise_model: bandlimited"
+            )
+    elif settings.band_hz is not None:
+        problems.append("band_hz: only used with noise_model: bandlimited")
+    unknown = sorted(set(settings.rising_indicators or ()) - set(noise.NOISY_INDICATORS))
+    if unknown:
+        known = ", ".join(noise.NOISY_INDICATORS)
+        problems.append(f"rising_indicators: unknown indicators {unknown} (known: {known})")
+    if settings.threshold == "quantile":
+        alpha = settings.false_alarm
+        both = "both" in indicator_directions(settings).values()
+        tail = alpha / 2 if both else alpha
+        n_min = math.ceil((1 - tail) / tail - 1e-9)
+        if settings.realizations < n_min:
+            problems.append(
+                f"realizations: false_alarm = {alpha:g} with a "
+                f"{'two-sided' if both else 'one-sided'} quantile threshold needs >= {n_min} "
+                f"realizations, got {settings.realizations}: raise noise.realizations or "
+                "noise.false_alarm"
+            )
+    return problems
 
 
 def nearest_snr(dataset: xr.Dataset, snr_db: float | None = None) -> float:
@@ -290,6 +213,11 @@ def _level_coords(signals: xr.Dataset) -> dict[str, xr.DataArray]:
     return {name: c for name, c in signals.coords.items() if c.dims == (_LEVEL,)}
 
 
+def _json(value: Any) -> Any:
+    """A setting as JSON would hold it (tuples as lists)."""
+    return list(value) if isinstance(value, tuple) else value
+
+
 def _attr(value: Any) -> Any:
     """A NetCDF-friendly attribute value."""
     if value is None:
@@ -322,18 +250,18 @@ def _run_snrs(
 
 
 def _thresholds(
-    healthy: np.ndarray, cfg: Mapping[str, Any], directions: Sequence[str]
+    healthy: np.ndarray, cfg: NoiseSettings, directions: Sequence[str]
 ) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper thresholds (snr, signal, indicator) from healthy (snr, real, sig, ind)."""
     lower = np.full(np.delete(healthy.shape, 1), np.nan)
     upper = np.full_like(lower, np.nan)
-    alpha = cfg["false_alarm"]
+    alpha = cfg.false_alarm
     for direction in ("up", "both"):
         cols = [j for j, d in enumerate(directions) if d == direction]
         if not cols:
             continue
         h = healthy[..., cols]
-        if cfg["threshold"] == "quantile":
+        if cfg.threshold == "quantile":
             thr = noise.threshold_quantile(h, alpha, direction=direction, axis=1)
         else:
             tail = alpha / 2 if direction == "both" else alpha
@@ -349,8 +277,8 @@ def _thresholds(
 # --- the dataset -----------------------------------------------------------------------------
 def noise_dataset(
     signals: xr.Dataset,
-    settings: Mapping[str, Any] | None = None,
-    analysis_settings: Mapping[str, Any] | None = None,
+    settings: NoiseSettings,
+    analysis_settings: AnalysisSettings,
     *,
     workers: int = 1,
 ) -> xr.Dataset:
@@ -362,9 +290,9 @@ def noise_dataset(
         The ``signals.nc`` stage: the analysis signal variable on (crack_level, time), healthy
         level first, attributes ``sample_rate``, ``mesh_frequency``, ``shaft_frequency`` [Hz].
     settings
-        Noise settings (the study's ``noise`` block, :func:`resolve_settings`).
+        The study's noise settings.
     analysis_settings
-        Analysis settings (the ``analysis`` block, :func:`gearcrack.analysis.resolve_settings`).
+        The study's analysis settings (signal, harmonics, baseline, FGP threshold).
     workers
         SNRs computed at once (threads); the result does not depend on it.
 
@@ -381,10 +309,9 @@ def noise_dataset(
         at the SNR nearest ``figure_snr_db``) on (crack_level_example, angle).  Every variable has
         ``units`` and ``long_name``; global attributes record the settings.
     """
-    cfg = resolve_settings(settings)
-    acfg = an.resolve_settings(analysis_settings)
+    cfg, acfg = settings, analysis_settings
     sets = an.crack_level_sets(signals, acfg)
-    name = acfg["signal_variable"]
+    name = acfg.signal_variable
     if name not in signals:
         raise ValueError(f"signals has no variable {name!r}")
     signal = signals[name].transpose(_LEVEL, "time")
@@ -400,33 +327,33 @@ def noise_dataset(
     directions = indicator_directions(cfg)
     dir_list = [directions[i] for i in noise.NOISY_INDICATORS]
     kwargs = {
-        "realizations": cfg["realizations"],
-        "seed": cfg["seed"],
+        "realizations": cfg.realizations,
+        "seed": cfg.seed,
         "fs": fs,
         "mesh_frequency": fm,
         "shaft_frequency": f1,
         "healthy_index": 0,
-        "n_mesh_harmonics": int(acfg["n_mesh_harmonics"]),
-        "n_shaft_harmonics": int(acfg["n_shaft_harmonics"]),
+        "n_mesh_harmonics": int(acfg.n_mesh_harmonics),
+        "n_shaft_harmonics": int(acfg.n_shaft_harmonics),
         "baseline_indices": baseline.tolist(),
         "sigma0_index": {"residual_method2": m2_sigma0},
         "level_keys": levels.tolist(),
-        "noise_model": cfg["noise_model"],
-        "band": None if cfg["band_hz"] is None else tuple(cfg["band_hz"]),
-        "method2_reference": cfg["method2_reference"],
-        "reference_records": cfg["reference_records"],
-        "threshold_sigma": float(acfg["threshold_sigma"]),
-        "std_ddof": int(acfg["std_ddof"]),
-        "tsa_method": cfg["tsa_method"],
-        "method1_variant": acfg["method1_variant"],
-        "remove_mean": bool(acfg["remove_mean"]),
+        "noise_model": cfg.noise_model,
+        "band": None if cfg.band_hz is None else tuple(cfg.band_hz),
+        "method2_reference": cfg.method2_reference,
+        "reference_records": cfg.reference_records,
+        "threshold_sigma": float(acfg.threshold_sigma),
+        "std_ddof": int(acfg.std_ddof),
+        "tsa_method": cfg.tsa_method,
+        "method1_variant": acfg.method1_variant,
+        "remove_mean": bool(acfg.remove_mean),
     }
-    parts = _run_snrs(x, cfg["snr_db"], kwargs, workers)
+    parts = _run_snrs(x, cfg.snr_db, kwargs, workers)
     values = np.concatenate([p.values for p in parts], axis=0)
     sigma0 = np.concatenate([p.sigma0 for p in parts], axis=0)
     used = parts[0].settings
     ref_rms = parts[0].reference_rms
-    snrs = np.asarray(cfg["snr_db"], dtype=np.float64)
+    snrs = np.asarray(cfg.snr_db, dtype=np.float64)
 
     # Thresholds from the healthy realizations, detection probabilities, ROC areas.
     lower, upper = _thresholds(values[..., 0], cfg, dir_list)
@@ -436,27 +363,27 @@ def noise_dataset(
     auc_any = np.maximum(auc, 1 - auc)
     candidates = trend & (levels > 0)
     first = noise.earliest_detection(
-        levels[candidates], prob[..., candidates], cfg["required_probability"]
+        levels[candidates], prob[..., candidates], cfg.required_probability
     )
 
     # The TSA residual example: noise-free, and realization 0 at the figure SNR.
-    ex_idx = list(dict.fromkeys(an.level_nearest(levels, p) for p in cfg["example_levels_percent"]))
+    ex_idx = list(dict.fromkeys(an.level_nearest(levels, p) for p in cfg.example_levels_percent))
     angle = tsa_mod.nominal_shaft_angle(x.shape[1], fs, f1)
     m_rev, teeth = int(used["samples_per_revolution"]), int(used["teeth"])
     nm, ns = kwargs["n_mesh_harmonics"], kwargs["n_shaft_harmonics"]
 
     def residual(rec: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         avg = tsa_mod.time_synchronous_average(
-            rec, angle, samples_per_revolution=m_rev, method=cfg["tsa_method"]
+            rec, angle, samples_per_revolution=m_rev, method=cfg.tsa_method
         )
         return tsa_mod.tsa_residual(avg.average, nm, ns, teeth), avg.angle
 
     clean_ex, grid = residual(x[ex_idx])
     # The noisy example at the SNR of the single-SNR figures (nearest figure_snr_db).
-    ex_snr = _nearest(snrs, cfg["figure_snr_db"])
-    noise_kw: dict[str, Any] = {"reference_rms": ref_rms, "model": cfg["noise_model"]}
-    if cfg["noise_model"] == "bandlimited":
-        noise_kw.update(band=tuple(cfg["band_hz"]), fs=fs)
+    ex_snr = _nearest(snrs, cfg.figure_snr_db)
+    noise_kw: dict[str, Any] = {"reference_rms": ref_rms, "model": cfg.noise_model}
+    if cfg.noise_model == "bandlimited":
+        noise_kw.update(band=tuple(cfg.band_hz), fs=fs)
     # Realization 0 of the study's measurement stream of each level (noise.noisy_indicators
     # draws the measurement noise of (seed, role, snr, level key) first, realization by
     # realization), so the example is the record behind indicator_value[..., 0, ...].
@@ -466,7 +393,7 @@ def noise_dataset(
                 x[i],
                 ex_snr,
                 1,
-                noise.noise_rng(cfg["seed"], noise._MEASUREMENT, ex_snr, float(levels[i])),
+                noise.noise_rng(cfg.seed, noise._MEASUREMENT, ex_snr, float(levels[i])),
                 **noise_kw,
             )[0]
             for i in ex_idx
@@ -484,8 +411,8 @@ def noise_dataset(
     dims4 = ("snr_db", "signal", "indicator", _LEVEL)
     dims3 = ("snr_db", "signal", "indicator")
     ex_dims = ("crack_level_example", "angle")
-    alpha = cfg["false_alarm"]
-    kind = cfg["threshold"]
+    alpha = cfg.false_alarm
+    kind = cfg.threshold
     thr_text = (
         "Weibull empirical quantile of the healthy realizations"
         if kind == "quantile"
@@ -502,7 +429,7 @@ def noise_dataset(
         ),
         "realization": (
             "realization",
-            np.arange(cfg["realizations"]),
+            np.arange(cfg.realizations),
             {"units": "1", "long_name": "monitoring campaign (independent noise)"},
         ),
         "signal": ("signal", list(noise.NOISY_SIGNALS), {"long_name": "analysed signal"}),
@@ -630,7 +557,7 @@ def noise_dataset(
             {
                 "units": "percent",
                 "long_name": "lowest candidate crack level from which the detection "
-                f"probability stays >= {cfg['required_probability']:g} (NaN: not detected)",
+                f"probability stays >= {cfg.required_probability:g} (NaN: not detected)",
             },
         ),
         "tsa_residual_example": (
@@ -656,7 +583,7 @@ def noise_dataset(
     for var in out.data_vars.values():
         var.encoding.update(zlib=True, complevel=4)
     analysis_used = {
-        key: acfg[key]
+        key: _json(getattr(acfg, key))
         for key in (
             "signal_variable",
             "n_mesh_harmonics",
@@ -668,6 +595,11 @@ def noise_dataset(
             "std_ddof",
         )
     }
+    noise_used = {
+        key: _json(value) for key, value in asdict(cfg).items() if key != "rising_indicators"
+    }
+    noise_used["rising_indicators"] = rising_indicators(cfg)
+    noise_used = {f.name: noise_used[f.name] for f in fields(cfg)}
     out.attrs.update(
         {
             "title": "condition indicators under measurement noise (beyond the thesis)",
@@ -680,21 +612,21 @@ def noise_dataset(
             "samples_per_revolution": m_rev,
             "method2_sigma0_level_percent": float(levels[m2_sigma0]),
             "threshold_kind": kind,
-            **{f"noise_{k}": _attr(v) for k, v in cfg.items()},
+            **{f"noise_{k}": _attr(v) for k, v in noise_used.items()},
             "false_alarm": alpha,
-            "required_probability": cfg["required_probability"],
-            "figure_snr_db": cfg["figure_snr_db"],
+            "required_probability": cfg.required_probability,
+            "figure_snr_db": cfg.figure_snr_db,
             **{f"analysis_{k}": _attr(v) for k, v in analysis_used.items()},
-            "settings_json": json.dumps({"noise": cfg, "analysis": analysis_used}, sort_keys=True),
+            "settings_json": json.dumps(
+                {"noise": noise_used, "analysis": analysis_used}, sort_keys=True
+            ),
         }
     )
     return out
 
 
 # --- the detection table ---------------------------------------------------------------------
-def noise_detection_table(
-    ds: xr.Dataset, settings: Mapping[str, Any] | None = None
-) -> list[dict[str, Any]]:
+def noise_detection_table(ds: xr.Dataset) -> list[dict[str, Any]]:
     """Earliest crack level detected with the required probability, per SNR/signal/indicator.
 
     The detection level is the lowest candidate level (cracked trend level) from which the
@@ -705,10 +637,7 @@ def noise_detection_table(
     Parameters
     ----------
     ds
-        :func:`noise_dataset` output.
-    settings
-        Noise settings (``false_alarm``, ``required_probability``, ``threshold``); None: those
-        recorded in ``ds``.
+        :func:`noise_dataset` output (its attributes record the detection settings).
 
     Returns
     -------
@@ -718,14 +647,11 @@ def noise_detection_table(
         ``first_level_percent`` (float or None) and ``crack_id`` (str or None), in the order of
         the dataset's SNRs, signals and indicators.
     """
-    if settings is None:
-        cfg = {
-            "false_alarm": float(ds.attrs["false_alarm"]),
-            "required_probability": float(ds.attrs["required_probability"]),
-            "threshold": str(ds.attrs["threshold_kind"]),
-        }
-    else:
-        cfg = resolve_settings(settings)
+    cfg = {
+        "false_alarm": float(ds.attrs["false_alarm"]),
+        "required_probability": float(ds.attrs["required_probability"]),
+        "threshold": str(ds.attrs["threshold_kind"]),
+    }
     levels = ds[_LEVEL].to_numpy()
     cand = ds["detection_candidate"].to_numpy().astype(bool)
     ids = (
@@ -754,8 +680,8 @@ def noise_detection_table(
                         "signal": signal,
                         "indicator": indicator,
                         "direction": directions[ii],
-                        "false_alarm": float(cfg["false_alarm"]),
-                        "required_probability": float(cfg["required_probability"]),
+                        "false_alarm": cfg["false_alarm"],
+                        "required_probability": cfg["required_probability"],
                         "threshold_kind": cfg["threshold"],
                         "detected": detected,
                         "first_level_percent": f if detected else None,

@@ -22,6 +22,7 @@ from gearcrack.dynamics import (
     simulate_absolute_bdf,
     simulate_ivp,
 )
+from gearcrack.settings import DynamicsSettings, FourierSettings, RecordSettings
 
 DOF_ATTRS = {
     "y1": ("m", "pinion vertical displacement y1"),
@@ -40,26 +41,26 @@ def fit_stiffness(
     healthy: bool,
     mesh_frequency: float,
     shaft_frequency: float,
-    settings: dict[str, Any],
+    settings: FourierSettings,
 ):
     """The Fourier model of one level: eq 4.8 for the healthy gear, eq 4.9 otherwise.
 
     Returns the fitted series and a Dataset of its coefficients and relative RMS errors.
     """
     t = theta / (2 * np.pi * shaft_frequency)
-    mesh_only = fourier.fit_mesh_series(t, stiffness, mesh_frequency, settings["mesh_harmonics"])
+    mesh_only = fourier.fit_mesh_series(t, stiffness, mesh_frequency, settings.mesh_harmonics)
     product, report = fourier.fit_product_series(
         t,
         stiffness,
         mesh_frequency,
         shaft_frequency,
-        settings["mesh_harmonics"],
-        settings["shaft_harmonics"],
-        max_sweeps=settings["max_sweeps"],
-        tolerance=settings["tolerance"],
+        settings.mesh_harmonics,
+        settings.shaft_harmonics,
+        max_sweeps=settings.max_sweeps,
+        tolerance=settings.tolerance,
     )
     used = mesh_only if healthy else product
-    r = settings["mesh_harmonics"]
+    r = settings.mesh_harmonics
     data = xr.Dataset(
         {
             "mesh_coefficients_eq48": (
@@ -100,8 +101,8 @@ def fit_stiffness(
             ),
             "shaft_term": (
                 "shaft_term",
-                [f"c{i}" for i in range(1, settings["shaft_harmonics"] + 1)]
-                + [f"d{i}" for i in range(1, settings["shaft_harmonics"] + 1)],
+                [f"c{i}" for i in range(1, settings.shaft_harmonics + 1)]
+                + [f"d{i}" for i in range(1, settings.shaft_harmonics + 1)],
             ),
         },
         attrs={"form_used": "eq 4.8" if healthy else "eq 4.9"},
@@ -117,9 +118,9 @@ def simulate_level(
     healthy: bool,
     n_pinion: int,
     shaft_frequency: float,
-    dynamics: dict[str, Any],
-    fourier_settings: dict[str, Any],
-    record: dict[str, Any],
+    dynamics: DynamicsSettings,
+    fourier_settings: FourierSettings,
+    record: RecordSettings,
 ) -> xr.Dataset:
     """Simulate one crack level and return its signals (one crack level of ``signals.nc``)."""
     (signals,) = simulate_levels(
@@ -144,9 +145,9 @@ def simulate_levels(
     healthy: list[bool],
     n_pinion: int,
     shaft_frequency: float,
-    dynamics: dict[str, Any],
-    fourier_settings: dict[str, Any],
-    record: dict[str, Any],
+    dynamics: DynamicsSettings,
+    fourier_settings: FourierSettings,
+    record: RecordSettings,
 ) -> list[xr.Dataset]:
     """:func:`simulate_level` for several crack levels of one gearbox (a workflow chunk).
 
@@ -164,23 +165,23 @@ def simulate_levels(
             shaft_frequency=shaft_frequency,
             settings=fourier_settings,
         )
-        if dynamics["stiffness_model"] == "fourier":
+        if dynamics.stiffness_model == "fourier":
             models.append(fourier.TrigSeries.from_series(series, shaft_frequency))
         else:
             models.append(PeriodicStiffness(theta, stiffness, shaft_frequency))
         fits.append(fit_data)
-    sample_rate = record["sample_rate_hz"]
-    samples = round(record["duration_s"] * sample_rate)
-    if dynamics["method"] == "bdf_absolute":
+    sample_rate = record.sample_rate_hz
+    samples = round(record.duration_s * sample_rate)
+    if dynamics.method == "bdf_absolute":
         results, system = simulate_absolute_bdf(
             model,
             models,
             sample_rate=sample_rate,
             samples=samples,
             shaft_frequency=shaft_frequency,
-            rtol=dynamics["rtol"],
-            atol=dynamics["atol"],
-            settling_time=dynamics["settling_time_s"],
+            rtol=dynamics.rtol,
+            atol=dynamics.atol,
+            settling_time=dynamics.settling_time_s,
         )
     else:
         system = linear_system(model)
@@ -191,10 +192,10 @@ def simulate_levels(
         "mesh_frequency": mesh_frequency,
         "shaft_frequency": shaft_frequency,
         "sample_rate": sample_rate,
-        "stiffness_model": dynamics["stiffness_model"],
+        "stiffness_model": dynamics.stiffness_model,
         "mesh_force_sign": model.mesh_force_sign,
         "torque": model.torque,
-        "method": dynamics["method"],
+        "method": dynamics.method,
     }
     return [
         _signals(model, system, result, k_of_t, attrs).merge(fit_data, combine_attrs="no_conflicts")
@@ -202,26 +203,26 @@ def simulate_levels(
     ]
 
 
-def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: dict[str, Any]):
+def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: DynamicsSettings):
     """One level's response by the periodic-state integrator or by scipy's BDF."""
-    if dynamics["method"] == "bdf":
+    if dynamics.method == "bdf":
         return simulate_ivp(
             system,
             k_of_t,
             sample_rate=sample_rate,
             samples=samples,
-            settling_time=dynamics["settling_time_s"],
-            rtol=dynamics["rtol"],
-            atol=dynamics["atol"],
+            settling_time=dynamics.settling_time_s,
+            rtol=dynamics.rtol,
+            atol=dynamics.atol,
         )
     return simulate(
         system,
         k_of_t,
         sample_rate=sample_rate,
         samples=samples,
-        steps_per_sample=dynamics["steps_per_sample"],
-        method=dynamics["method"],
-        settling_time=dynamics["settling_time_s"],
+        steps_per_sample=dynamics.steps_per_sample,
+        method=dynamics.method,
+        settling_time=dynamics.settling_time_s,
     )
 
 

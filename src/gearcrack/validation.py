@@ -10,6 +10,7 @@ artefacts.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from gearcrack import analysis, io
+from gearcrack.settings import AnalysisSettings
 
 
 @dataclass(frozen=True)
@@ -351,10 +353,10 @@ def study_results(
     stiffness: xr.Dataset,
     signals: xr.Dataset,
     indicators: xr.Dataset,
-    settings: Mapping[str, Any],
+    settings: AnalysisSettings,
 ) -> dict[str, Any]:
     """What the checks read: the datasets and the detection tables (ours, thesis variant)."""
-    thesis_variant = {**settings, "method1_variant": "thesis"}
+    thesis_variant = dataclasses.replace(settings, method1_variant="thesis")
     variant_residuals = analysis.residual_signals(signals, thesis_variant)
     variant = analysis.indicator_dataset(signals, variant_residuals, thesis_variant)
     return {

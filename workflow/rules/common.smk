@@ -1,16 +1,14 @@
-# Configuration: validation before any job runs, per-study settings for params, targets.
-import json
+# Configuration: validated once before any job runs; settings reach the jobs through one params
+# factory (study_settings); the studies' targets and job chunks.
 import sys
-
-from snakemake.utils import validate
+from types import SimpleNamespace
 
 from gearcrack import config as gc
 
 # A user's mistake is reported before any job runs: each problem with the file, the key and
-# the reason, no traceback, non-zero exit; gc.load_workflow also fills the schema's defaults.
+# the reason, no traceback, non-zero exit.  The packaged schema fills the defaults.
 try:
     STUDIES, CONFIG_WARNINGS = gc.load_workflow(config, workflow.basedir)
-    validate(config, "../schemas/config.schema.yaml")
 except gc.ConfigError as error:
     sys.exit(f"Configuration error:\n{error}")
 for warning in CONFIG_WARNINGS:
@@ -36,120 +34,71 @@ def all_targets():
             for name in ("noise.nc", "noise_detection.csv", "noise_detection.md")
         ]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
-        if STUDIES[study].settings["validation"]["against_thesis"]:
+        if STUDIES[study].settings.validation.against_thesis:
             targets += [f"results/{study}/validation.{ext}" for ext in ("csv", "md")]
         targets += [f"results/{study}/report.{ext}" for ext in ("ipynb", "html")]
     return targets
 
 
-# The settings sections each stage's outputs depend on (themselves and upstream): their hash
-# is recorded in the outputs, and as params they make Snakemake rerun exactly the stages
-# downstream of a config edit.
-UPSTREAM = {
-    "stiffness": ("gearbox", "crack", "stiffness"),
-    "simulate": ("gearbox", "crack", "stiffness", "fourier", "dynamics", "record"),
-    "indicators": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-    ),
-    "noise": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-        "noise",
-    ),
-}
+# --- settings as params --------------------------------------------------------------------------
+def study_settings(*sections):
+    """A params function: the settings sections the rule's code reads (``sections``) and those
+    of every rule upstream of it, found by following its inputs to the rules that produce them.
+
+    The value is the sections as JSON (gearcrack.settings.StudySettings.sections_json): the job
+    rebuilds typed settings from it and records which sections its outputs depend on and their
+    hashes.  As a param it makes Snakemake rerun a rule when a section it depends on changes.
+    """
+
+    def record(wildcards):
+        this = next(r for r in workflow.rules if record in r.params)
+        names = set(sections) | upstream_sections(this, dict(wildcards.items()))
+        return STUDIES[wildcards.study].sections_json(names)
+
+    record.sections = sections
+    return record
 
 
-def stage_settings(stage):
-    """A params function: the study's settings sections that ``stage`` depends on."""
-
-    def sections(wildcards):
-        study = STUDIES[wildcards.study]
-        chosen = {key: study.settings[key] for key in UPSTREAM[stage]}
-        return canonical(chosen | {"gearbox_file": study.gearbox})
-
-    return sections
-
-
-def canonical(settings):
-    """Settings with sorted keys: Snakemake compares params as text, so order must not matter."""
-    return json.loads(json.dumps(settings, sort_keys=True))
+def upstream_sections(consumer, wildcards):
+    """The settings sections of the rules that produce the inputs of ``consumer`` (and theirs)."""
+    found = set()
+    for path in rule_inputs(consumer, wildcards):
+        for producer in workflow.rules:
+            match = output_match(producer, path)
+            if match is None:
+                continue
+            for param in producer.params:
+                found |= set(getattr(param, "sections", ()))
+            found |= upstream_sections(producer, match)
+    return found
 
 
-def gearbox(wildcards):
-    return canonical(STUDIES[wildcards.study].gearbox)
+def rule_inputs(consumer, wildcards):
+    """The input paths of the rule ``consumer`` for ``wildcards`` (patterns filled, functions
+    called)."""
+    paths = []
+    for item in consumer.input:
+        value = item(SimpleNamespace(**wildcards)) if callable(item) else item
+        value = value.values() if isinstance(value, dict) else value
+        values = [value] if isinstance(value, str) else value
+        paths += [str(v).format_map(wildcards) for v in values]
+    return paths
 
 
-def crack_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["crack"])
+def output_match(producer, path):
+    """The wildcards with which an output pattern of the rule ``producer`` gives ``path``."""
+    for pattern in producer.output:
+        match = pattern.match(path)  # the pattern's regex, wildcard constraints included
+        if match and match.end() == len(path):
+            return match.groupdict()
+    return None
 
 
-def stiffness_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["stiffness"])
-
-
-def dynamics_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["dynamics"])
-
-
-def fourier_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["fourier"])
-
-
-def record_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["record"])
-
-
-def analysis_settings(wildcards):
-    """The study's chapter-5 analysis settings (gearcrack.analysis)."""
-    return canonical(STUDIES[wildcards.study].settings["analysis"])
-
-
-def noise_settings(wildcards):
-    """The study's measurement-noise settings (gearcrack.noise_study)."""
-    return canonical(STUDIES[wildcards.study].settings["noise"])
-
-
-def validation_inputs(wildcards):
-    """The study's results and, when it is built too, the companion study's."""
-    inputs = {
-        stage: f"results/{wildcards.study}/{stage}.nc"
-        for stage in ("stiffness", "signals", "indicators")
-    }
-    companion = STUDIES[wildcards.study].settings["validation"].get("companion")
-    if companion in STUDIES:
-        inputs |= {
-            f"companion_{stage}": f"results/{companion}/{stage}.nc"
-            for stage in ("stiffness", "signals", "indicators")
-        }
-    return inputs
-
-
-def companion_study(wildcards):
-    """Name of the companion study in the validation table, or an empty string."""
-    companion = STUDIES[wildcards.study].settings["validation"].get("companion", "")
-    return companion if companion in STUDIES else ""
-
-
-def companion_analysis(wildcards):
-    companion = companion_study(wildcards)
-    return canonical(STUDIES[companion].settings["analysis"]) if companion else {}
-
-
+# --- simulation chunks ---------------------------------------------------------------------------
 def chunks(study):
     """The study's crack ids in jobs of dynamics.levels_per_job, keyed by chunk name."""
     ids = STUDIES[study].crack_ids
-    size = STUDIES[study].settings["dynamics"]["levels_per_job"]
+    size = STUDIES[study].settings.dynamics.levels_per_job
     return {
         f"{ids[i]}-{ids[min(i + size, len(ids)) - 1]}": ids[i : i + size]
         for i in range(0, len(ids), size)
@@ -166,6 +115,35 @@ def chunk_cracks(wildcards):
     return chunks(wildcards.study)[wildcards.chunk]
 
 
+# --- validation ----------------------------------------------------------------------------------
+def validation_inputs(wildcards):
+    """The study's results and, when it is built too, the companion study's."""
+    inputs = {
+        stage: f"results/{wildcards.study}/{stage}.nc"
+        for stage in ("stiffness", "signals", "indicators")
+    }
+    companion = companion_study(wildcards)
+    if companion:
+        inputs |= {
+            f"companion_{stage}": f"results/{companion}/{stage}.nc"
+            for stage in ("stiffness", "signals", "indicators")
+        }
+    return inputs
+
+
+def companion_study(wildcards):
+    """Name of the companion study in the validation table, or an empty string."""
+    companion = STUDIES[wildcards.study].settings.validation.companion
+    return companion if companion in STUDIES else ""
+
+
+def companion_settings(wildcards):
+    """The companion study's analysis settings (an empty record without a companion)."""
+    companion = companion_study(wildcards)
+    return STUDIES[companion].sections_json(["analysis"]) if companion else {}
+
+
+# --- figures -------------------------------------------------------------------------------------
 # Figures: the NetCDF stages each figure reads (rule figure in figures.smk).
 FIGURE_DATA = {
     "fig_3_2": ["stiffness"],
@@ -234,6 +212,6 @@ def figure_labels(wildcards):
 
 def report_validation(wildcards):
     """validation.md of a study validated against the thesis (the report notes its absence)."""
-    if STUDIES[wildcards.study].settings["validation"]["against_thesis"]:
+    if STUDIES[wildcards.study].settings.validation.against_thesis:
         return f"results/{wildcards.study}/validation.md"
     return []

@@ -15,11 +15,7 @@ rule simulate:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=stage_settings("simulate"),
-        gearbox=gearbox,
-        dynamics=dynamics_settings,
-        fourier=fourier_settings,
-        record=record_settings,
+        settings=study_settings("gearbox", "fourier", "dynamics", "record"),
         cracks=chunk_cracks,
     message:
         "Simulate crack levels {wildcards.chunk} of study {wildcards.study}"
@@ -42,7 +38,7 @@ rule gather_signals:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=stage_settings("simulate"),
+        settings=study_settings(),
     message:
         "Gather the signals and Fourier fits of study {wildcards.study}"
     script:

@@ -18,8 +18,7 @@ rule indicators:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=stage_settings("indicators"),
-        analysis=analysis_settings,
+        settings=study_settings("analysis"),
     message:
         "Residual signals, indicators and detection levels of study {wildcards.study}"
     script:

@@ -19,9 +19,7 @@ rule noise:
     threads: 1
     params:
         study="{study}",
-        settings=stage_settings("noise"),
-        noise=noise_settings,
-        analysis=analysis_settings,
+        settings=study_settings("analysis", "noise"),
     message:
         "Indicators under measurement noise and their detection levels, study {wildcards.study}"
     script:

@@ -12,10 +12,7 @@ rule stiffness:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        settings=stage_settings("stiffness"),
-        gearbox=gearbox,
-        crack=crack_settings,
-        stiffness=stiffness_settings,
+        settings=study_settings("gearbox", "crack", "stiffness"),
     message:
         "Mesh stiffness of every crack level of study {wildcards.study}"
     script:

@@ -15,9 +15,9 @@ rule validation:
         "../envs/gearcrack.yaml"
     params:
         study="{study}",
-        analysis=analysis_settings,
+        settings=study_settings("analysis", "validation"),
         companion=companion_study,
-        companion_analysis=companion_analysis,
+        companion_settings=companion_settings,
     message:
         "Validate study {wildcards.study} against the thesis"
     script:

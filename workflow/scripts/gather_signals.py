@@ -10,6 +10,7 @@ from contextlib import ExitStack
 import xarray as xr
 
 from gearcrack import io
+from gearcrack.settings import StageSettings
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
@@ -22,7 +23,8 @@ FIT_VARIABLES = [
     "fit_sweeps_eq49",
 ]
 stiffness = xr.load_dataset(snakemake.input.stiffness, engine="netcdf4")
-provenance = io.provenance(snakemake.params.settings, snakemake.params.study)
+settings = StageSettings.from_json(snakemake.params.study, snakemake.params.settings)
+provenance = settings.provenance()
 
 
 def with_crack_coords(data: xr.Dataset) -> xr.Dataset:

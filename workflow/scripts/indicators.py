@@ -1,7 +1,7 @@
 """Residual signals, indicators and earliest detection (thesis ch. 5) -> residuals.nc, ...
 
 Run by Snakemake (rule ``indicators``); the analysis settings arrive through
-``snakemake.params.analysis`` (see :mod:`gearcrack.analysis`).
+``snakemake.params.settings`` (see :mod:`gearcrack.analysis`).
 """
 
 import sys
@@ -9,12 +9,14 @@ import sys
 import xarray as xr
 
 from gearcrack import analysis, io
+from gearcrack.settings import StageSettings
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
 params = snakemake.params
-settings = analysis.resolve_settings(params.analysis)
-provenance = io.provenance(params.settings, params.study)
+stage = StageSettings.from_json(params.study, params.settings)
+settings = stage.analysis
+provenance = stage.provenance()
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
 signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
 residuals = analysis.residual_signals(signals, settings)

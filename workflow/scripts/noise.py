@@ -1,9 +1,8 @@
 """Indicators under measurement noise (beyond the thesis) -> noise.nc, noise_detection.csv/.md.
 
 Run by Snakemake (rule ``noise``); the noise and analysis settings arrive through
-``snakemake.params.noise`` and ``snakemake.params.analysis`` (see
-:mod:`gearcrack.noise_study`).  The SNRs are computed ``snakemake.threads`` at a time; the
-results do not depend on it.
+``snakemake.params.settings`` (see :mod:`gearcrack.noise_study`).  The SNRs are computed
+``snakemake.threads`` at a time; the results do not depend on it.
 """
 
 import sys
@@ -11,18 +10,19 @@ import sys
 import xarray as xr
 
 from gearcrack import io, noise_study
+from gearcrack.settings import StageSettings
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
 params = snakemake.params
-settings = noise_study.resolve_settings(params.noise)
-provenance = io.provenance(params.settings, params.study)
+stage = StageSettings.from_json(params.study, params.settings)
+provenance = stage.provenance()
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
 signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
 dataset = noise_study.noise_dataset(
-    signals, settings, params.analysis, workers=max(1, snakemake.threads)
+    signals, stage.noise, stage.analysis, workers=max(1, snakemake.threads)
 )
-rows = noise_study.noise_detection_table(dataset, settings)
+rows = noise_study.noise_detection_table(dataset)
 dataset.attrs.update(provenance)
 io.write_netcdf(dataset, snakemake.output.noise)
 noise_study.write_noise_detection_csv(rows, snakemake.output.detection_csv)

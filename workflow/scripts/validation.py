@@ -8,6 +8,7 @@ import sys
 import xarray as xr
 
 from gearcrack import validation
+from gearcrack.settings import StageSettings
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
@@ -23,7 +24,11 @@ def results(prefix, settings):
 
 
 params = snakemake.params
-companion = results("companion_", params.companion_analysis) if params.companion else None
-rows = validation.validation_rows(results("", params.analysis), companion, params.companion)
+analysis = StageSettings.from_json(params.study, params.settings).analysis
+companion = None
+if params.companion:
+    companion_analysis = StageSettings.from_json(params.companion, params.companion_settings)
+    companion = results("companion_", companion_analysis.analysis)
+rows = validation.validation_rows(results("", analysis), companion, params.companion)
 validation.write_csv(rows, snakemake.output.csv)
 validation.write_markdown(rows, snakemake.output.md, params.study)

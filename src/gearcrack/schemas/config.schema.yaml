@@ -1,0 +1,192 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: gearcrack workflow configuration (config/config.yaml)
+type: object
+additionalProperties: false
+required: [studies, study_settings]
+properties:
+  studies:
+    description: names of the studies to build; each must be a key of study_settings
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+  study_settings:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    additionalProperties: {$ref: "#/$defs/study"}
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  study:
+    type: object
+    additionalProperties: false
+    required: [gearbox, crack, stiffness, fourier, dynamics, record]
+    properties:
+      gearbox:
+        description: path of the gearbox file, relative to the workflow root
+        type: string
+        pattern: "\\.ya?ml$"
+      crack:
+        type: object
+        additionalProperties: false
+        required: [angle_deg, q1_step_m, q2_step_m, q2_max_fraction]
+        properties:
+          angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+          q1_step_m: {$ref: "#/$defs/positive"}
+          q2_step_m: {$ref: "#/$defs/positive"}
+          q2_max_fraction: {type: number, minimum: 0, maximum: 1}
+          extra_levels_percent:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 100}
+            default: []
+          sample_cracks_m:
+            description: "[q1, q2] pairs in m for Figures 3.7 and 3.12"
+            type: array
+            items:
+              type: array
+              items: {type: number, minimum: 0}
+              minItems: 2
+              maxItems: 2
+            default: []
+          cracked_tooth: {type: integer, minimum: 0, default: 0}
+      stiffness:
+        type: object
+        additionalProperties: false
+        properties:
+          samples_per_mesh: {type: integer, minimum: 8, default: 200}
+          quadrature_nodes: {type: integer, minimum: 4, maximum: 400, default: 48}
+          min_section_fraction: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0}
+      fourier:
+        type: object
+        additionalProperties: false
+        required: [mesh_harmonics, shaft_harmonics]
+        properties:
+          mesh_harmonics: {type: integer, minimum: 1}
+          shaft_harmonics: {type: integer, minimum: 1}
+          max_sweeps: {type: integer, minimum: 1, default: 20}
+          tolerance: {type: number, exclusiveMinimum: 0, default: 1.0e-3}
+      dynamics:
+        type: object
+        additionalProperties: false
+        required: [stiffness_model, mesh_force_sign, torque, method]
+        properties:
+          stiffness_model: {enum: [fourier, interpolate]}
+          mesh_force_sign: {enum: [printed, newton]}
+          torque: {enum: [as_printed, balanced]}
+          method: {enum: [periodic, settle, bdf, bdf_absolute]}
+          steps_per_sample: {type: integer, minimum: 1, default: 64}
+          levels_per_job:
+            description: >-
+              crack levels simulated by one job (fewer jobs, less start-up cost); how the work
+              is split, not what is computed: it changes no number and no settings hash
+            type: integer
+            minimum: 1
+            default: 12
+          settling_time_s: {type: number, minimum: 0, default: 0.2}
+          rtol: {type: number, exclusiveMinimum: 0, default: 1.0e-8}
+          atol: {type: number, exclusiveMinimum: 0, default: 1.0e-14}
+      record:
+        type: object
+        additionalProperties: false
+        required: [sample_rate_hz, duration_s]
+        properties:
+          sample_rate_hz: {$ref: "#/$defs/positive"}
+          duration_s: {$ref: "#/$defs/positive"}
+          whole_revolutions:
+            description: >-
+              shorten duration_s to the longest record of whole shaft revolutions with a whole
+              number of samples (exact synchronous averaging, shaft orders on FFT bins)
+            type: boolean
+            default: false
+      analysis:
+        description: chapter-5 residuals, indicators and detection (gearcrack.analysis)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          signal_variable: {type: string, default: y1}
+          n_mesh_harmonics: {type: integer, minimum: 0, default: 8}
+          n_shaft_harmonics: {type: integer, minimum: 0, default: 10}
+          method1_variant: {enum: [two_sided, thesis], default: two_sided}
+          remove_mean: {type: boolean, default: false}
+          baseline_levels_percent:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, minimum: 0, exclusiveMaximum: 100}
+            default: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+          threshold_sigma: {type: number, exclusiveMinimum: 0, default: 3}
+          std_ddof: {type: integer, minimum: 0, default: 1}
+          detection:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              change_percent: {type: number, exclusiveMinimum: 0, default: 10}
+              fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
+              frequency_fgp_percent: {type: number, exclusiveMinimum: 0, default: 1}
+      noise:
+        description: >-
+          beyond the thesis: indicators under measurement noise, Monte Carlo detection
+          statistics and synchronous averaging (gearcrack.noise_study)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          snr_db:
+            description: SNRs [dB] against the healthy signal's AC RMS; .inf means no noise
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number}
+            default: [40, 20, 10, 0]
+          realizations:
+            description: campaigns per SNR (>= 2/false_alarm - 1 for two-sided quantiles)
+            type: integer
+            minimum: 1
+            default: 100
+          seed: {type: integer, minimum: 0, default: 20261214}
+          noise_model: {enum: [white, bandlimited], default: white}
+          band_hz:
+            description: "[f_lo, f_hi] of the bandlimited noise model"
+            type: ["array", "null"]
+            items: {type: number, minimum: 0}
+            minItems: 2
+            maxItems: 2
+            default: null
+          method2_reference: {enum: [record, synchronous], default: record}
+          reference_records: {type: integer, minimum: 1, default: 1}
+          tsa_method: {enum: [fourier, cubic, linear], default: fourier}
+          false_alarm: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.02}
+          required_probability:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.9
+          threshold: {enum: [quantile, gaussian], default: quantile}
+          rising_indicators:
+            description: >-
+              indicators tested one-sided (up), the others in both tails; names from the
+              indicator catalogue (gearcrack.catalogue); null: the catalogue's detection
+              direction of each indicator (up for the exceedance counts FGP, FGP1, frequency FGP)
+            type: ["array", "null"]
+            uniqueItems: true
+            items: {type: string}
+            default: null
+          example_levels_percent:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 100}
+            default: [0, 20, 40, 60, 80]
+          figure_snr_db: {type: number, default: 20}
+      validation:
+        description: compare this study's numbers with the thesis's (validation.csv/.md)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          against_thesis: {type: boolean, default: false}
+          companion:
+            description: a study set beside this one in the table (e.g. thesis_ode15s)
+            type: ["string", "null"]
+            default: null

@@ -1,0 +1,93 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: gearcrack gearbox file (config/gearboxes/*.yaml)
+description: SI units throughout; the unit is part of every key.
+type: object
+additionalProperties: false
+required: [gear_pair, material, masses, supports, mesh, operation]
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+properties:
+  description: {type: string}
+  gear_pair:
+    type: object
+    additionalProperties: false
+    required: [pinion_teeth, gear_teeth, pressure_angle_deg, face_width_m]
+    oneOf:
+      - required: [module_m]
+      - required: [diametral_pitch_per_inch]
+    properties:
+      pinion_teeth: {type: integer, minimum: 5}
+      gear_teeth: {type: integer, minimum: 5}
+      module_m: {$ref: "#/$defs/positive"}
+      diametral_pitch_per_inch: {$ref: "#/$defs/positive"}
+      pressure_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 45}
+      face_width_m: {$ref: "#/$defs/positive"}
+      addendum_coefficient:
+        description: addendum in modules (1 = full-depth teeth, as in the thesis)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.5
+        default: 1
+  material:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus_pa, poisson_ratio]
+    properties:
+      youngs_modulus_pa: {$ref: "#/$defs/positive"}
+      poisson_ratio: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
+  masses:
+    description: >-
+      Either all six masses and inertias, or density_kg_per_m3 (pinion and gear as solid discs
+      of their pitch radius and the face width) with the motor and load inertias.
+    type: object
+    additionalProperties: false
+    required: [motor_inertia_kg_m2, load_inertia_kg_m2]
+    oneOf:
+      - required: [pinion_mass_kg, gear_mass_kg, pinion_inertia_kg_m2, gear_inertia_kg_m2]
+        not: {required: [density_kg_per_m3]}
+      - required: [density_kg_per_m3]
+        not:
+          anyOf:
+            - required: [pinion_mass_kg]
+            - required: [gear_mass_kg]
+            - required: [pinion_inertia_kg_m2]
+            - required: [gear_inertia_kg_m2]
+    properties:
+      density_kg_per_m3: {$ref: "#/$defs/positive"}
+      pinion_mass_kg: {$ref: "#/$defs/positive"}
+      gear_mass_kg: {$ref: "#/$defs/positive"}
+      pinion_inertia_kg_m2: {$ref: "#/$defs/positive"}
+      gear_inertia_kg_m2: {$ref: "#/$defs/positive"}
+      motor_inertia_kg_m2: {$ref: "#/$defs/positive"}
+      load_inertia_kg_m2: {$ref: "#/$defs/positive"}
+  supports:
+    type: object
+    additionalProperties: false
+    required: [input_bearing_stiffness_n_per_m, output_bearing_stiffness_n_per_m,
+               input_bearing_damping_n_s_per_m, output_bearing_damping_n_s_per_m,
+               input_coupling_stiffness_n_m_per_rad, output_coupling_stiffness_n_m_per_rad,
+               input_coupling_damping_n_m_s_per_rad, output_coupling_damping_n_m_s_per_rad]
+    properties:
+      input_bearing_stiffness_n_per_m: {$ref: "#/$defs/positive"}
+      output_bearing_stiffness_n_per_m: {$ref: "#/$defs/positive"}
+      input_bearing_damping_n_s_per_m: {$ref: "#/$defs/nonnegative"}
+      output_bearing_damping_n_s_per_m: {$ref: "#/$defs/nonnegative"}
+      input_coupling_stiffness_n_m_per_rad: {$ref: "#/$defs/positive"}
+      output_coupling_stiffness_n_m_per_rad: {$ref: "#/$defs/positive"}
+      input_coupling_damping_n_m_s_per_rad: {$ref: "#/$defs/nonnegative"}
+      output_coupling_damping_n_m_s_per_rad: {$ref: "#/$defs/nonnegative"}
+  mesh:
+    type: object
+    additionalProperties: false
+    required: [damping_factor_s]
+    properties:
+      damping_factor_s: {$ref: "#/$defs/nonnegative"}
+  operation:
+    type: object
+    additionalProperties: false
+    required: [input_speed_hz, motor_torque_n_m, load_torque_n_m]
+    properties:
+      input_speed_hz: {$ref: "#/$defs/positive"}
+      motor_torque_n_m: {$ref: "#/$defs/positive"}
+      load_torque_n_m: {$ref: "#/$defs/positive"}

@@ -1,0 +1,451 @@
+"""A study's settings as typed, frozen dataclasses, validated once against the packaged schema.
+
+The JSON schemas in ``gearcrack/schemas/`` (shipped with the package; ``workflow/schemas/``
+links to them) are the one source of every setting's default and bounds.  A configuration
+dictionary -- ``config/config.yaml``, a sweep point, a test's partial section -- is checked
+against them once (:func:`schema_errors`), which also fills the defaults, and then turned into
+the dataclasses below (:func:`from_mapping`); no function of the package has a default for a
+setting.
+
+Sections.  A study's settings fall into the sections of :data:`SECTIONS`: the gearbox file's
+content (``gearbox``) and the blocks of ``study_settings.<study>`` (``crack``, ``stiffness``,
+``fourier``, ``dynamics``, ``record``, ``analysis``, ``noise``, ``validation``).  A workflow
+stage receives the sections it depends on -- its own and every upstream stage's -- as JSON
+(:meth:`StudySettings.sections_json`, the rules' ``params.settings``), typed again by
+:meth:`StageSettings.from_json`.  Every output records which sections it depends on and their
+hashes (:meth:`StageSettings.provenance`), so that a later stage can tell a stale or foreign
+input from its own settings.  Fields marked :data:`EXECUTION` (``dynamics.levels_per_job``) say
+how the work is split, not what is computed: they are left out of the JSON and the hashes.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+import hashlib
+import json
+import re
+import subprocess
+import types
+import typing
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields, is_dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from gearcrack import __version__
+
+__all__ = [
+    "EXECUTION",
+    "SECTIONS",
+    "AnalysisSettings",
+    "ConfigError",
+    "CrackSettings",
+    "DetectionSettings",
+    "DynamicsSettings",
+    "FourierSettings",
+    "NoiseSettings",
+    "RecordSettings",
+    "StageSettings",
+    "StiffnessSettings",
+    "StudySettings",
+    "ValidationSettings",
+    "from_mapping",
+    "load_yaml",
+    "schema_errors",
+    "section",
+    "settings_hash",
+]
+
+SECTIONS = (
+    "gearbox",
+    "crack",
+    "stiffness",
+    "fourier",
+    "dynamics",
+    "record",
+    "analysis",
+    "noise",
+    "validation",
+)
+"""The settings sections, in the order of the workflow's stages."""
+
+EXECUTION = {"execution": True}
+"""Field metadata of an execution-only setting: not in a stage's settings, not hashed."""
+
+
+class ConfigError(ValueError):
+    """A user's configuration that cannot be run; the message names the field and the reason."""
+
+
+# --- YAML and schemas --------------------------------------------------------------------------
+class _Loader(yaml.SafeLoader):
+    """YAML loader that reads 2.068e11 as a number (YAML 1.2), not as a string (YAML 1.1)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    """Read a YAML mapping, with a :class:`ConfigError` naming the file if it is not one."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError as err:
+        raise ConfigError(f"{path}: file not found") from err
+    return _mapping(text, str(path))
+
+
+def _mapping(text: str, source: str) -> dict[str, Any]:
+    try:
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 (a safe loader)
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{source}: not valid YAML ({err})") from err
+    if not isinstance(data, dict):
+        raise ConfigError(f"{source}: expected a mapping of keys to values at the top level")
+    return data
+
+
+@functools.cache
+def _schema(name: str) -> dict[str, Any]:
+    """The packaged schema ``gearcrack/schemas/{name}.schema.yaml``."""
+    text = (resources.files("gearcrack") / "schemas" / f"{name}.schema.yaml").read_text()
+    return _mapping(text, f"gearcrack/schemas/{name}.schema.yaml")
+
+
+def schema_errors(
+    data: dict[str, Any], schema: str, source: str, pointer: str | None = None
+) -> list[str]:
+    """Messages ``source: key.path: reason`` for every violation of a packaged schema.
+
+    Missing optional keys are filled in ``data`` with the schema's defaults (copies).
+
+    Parameters
+    ----------
+    data
+        The configuration to check (filled in place).
+    schema
+        ``"config"`` or ``"gearbox"``.
+    source
+        Where ``data`` comes from, the start of every message (a file name, ``config``).
+    pointer
+        A JSON pointer into the schema to check ``data`` against a part of it, e.g.
+            ``"#/$defs/study"`` for one study's settings; None for the whole schema.
+    """
+    import jsonschema  # noqa: PLC0415 (only needed when loading a configuration)
+
+    whole = _schema(schema)
+    target = whole if pointer is None else {"$ref": pointer, "$defs": whole.get("$defs", {})}
+    base = jsonschema.Draft202012Validator
+    check_properties = base.VALIDATORS["properties"]
+
+    def fill_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for key, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub:
+                    instance.setdefault(key, copy.deepcopy(sub["default"]))
+        yield from check_properties(validator, properties, instance, schema)
+
+    validator = jsonschema.validators.extend(base, {"properties": fill_defaults})(target)
+    messages = []
+    for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
+        where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
+        messages.append(f"{source}: {where}: {error.message}")
+    return messages
+
+
+# --- the sections ------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class CrackSettings:
+    """``crack``: the crack path and the study's crack levels (section 3.2)."""
+
+    angle_deg: float
+    q1_step_m: float
+    q2_step_m: float
+    q2_max_fraction: float
+    extra_levels_percent: tuple[float, ...]
+    sample_cracks_m: tuple[tuple[float, float], ...]
+    cracked_tooth: int
+
+
+@dataclass(frozen=True)
+class StiffnessSettings:
+    """``stiffness``: sampling and quadrature of the mesh stiffness (chapter 3)."""
+
+    samples_per_mesh: int
+    quadrature_nodes: int
+    min_section_fraction: float
+
+
+@dataclass(frozen=True)
+class FourierSettings:
+    """``fourier``: the Fourier fits of k_t (eqs 4.8, 4.9)."""
+
+    mesh_harmonics: int
+    shaft_harmonics: int
+    max_sweeps: int
+    tolerance: float
+
+
+@dataclass(frozen=True)
+class DynamicsSettings:
+    """``dynamics``: the 6-DOF model's switches and its solver (chapter 4)."""
+
+    stiffness_model: Literal["fourier", "interpolate"]
+    mesh_force_sign: Literal["printed", "newton"]
+    torque: Literal["as_printed", "balanced"]
+    method: Literal["periodic", "settle", "bdf", "bdf_absolute"]
+    steps_per_sample: int
+    # Crack levels per simulation job; None in a stage's settings, which leave it out.
+    levels_per_job: int | None = field(metadata=EXECUTION)
+    settling_time_s: float
+    rtol: float
+    atol: float
+
+
+@dataclass(frozen=True)
+class RecordSettings:
+    """``record``: the sampled record (section 4.2)."""
+
+    sample_rate_hz: float
+    duration_s: float
+    whole_revolutions: bool
+
+
+@dataclass(frozen=True)
+class DetectionSettings:
+    """``analysis.detection``: thresholds of the earliest-detection table (our Table 5.1)."""
+
+    change_percent: float
+    fgp_percent: float
+    frequency_fgp_percent: float
+
+
+@dataclass(frozen=True)
+class AnalysisSettings:
+    """``analysis``: residuals, indicators and detection (chapter 5, :mod:`gearcrack.analysis`)."""
+
+    signal_variable: str
+    n_mesh_harmonics: int
+    n_shaft_harmonics: int
+    method1_variant: Literal["two_sided", "thesis"]
+    remove_mean: bool
+    baseline_levels_percent: tuple[float, ...]
+    threshold_sigma: float
+    std_ddof: int
+    detection: DetectionSettings
+
+
+@dataclass(frozen=True)
+class NoiseSettings:
+    """``noise``: the measurement-noise campaigns (:mod:`gearcrack.noise_study`)."""
+
+    snr_db: tuple[float, ...]
+    realizations: int
+    seed: int
+    noise_model: Literal["white", "bandlimited"]
+    band_hz: tuple[float, float] | None
+    method2_reference: Literal["record", "synchronous"]
+    reference_records: int
+    tsa_method: Literal["fourier", "cubic", "linear"]
+    false_alarm: float
+    required_probability: float
+    threshold: Literal["quantile", "gaussian"]
+    rising_indicators: tuple[str, ...] | None
+    example_levels_percent: tuple[float, ...]
+    figure_snr_db: float
+
+
+@dataclass(frozen=True)
+class ValidationSettings:
+    """``validation``: the comparison with the thesis's numbers."""
+
+    against_thesis: bool
+    companion: str | None
+
+
+@dataclass(frozen=True)
+class StudySettings:
+    """One study's validated settings (``study_settings.<study>`` of ``config/config.yaml``)."""
+
+    gearbox_file: str = field(metadata={"key": "gearbox"})
+    crack: CrackSettings
+    stiffness: StiffnessSettings
+    fourier: FourierSettings
+    dynamics: DynamicsSettings
+    record: RecordSettings
+    analysis: AnalysisSettings
+    noise: NoiseSettings
+    validation: ValidationSettings
+
+    def sections_json(self, gearbox: Mapping[str, Any], names: typing.Iterable[str]) -> dict:
+        """The sections ``names`` as JSON (``gearbox``: the file's content): a stage's params.
+
+        Keys sorted, execution-only fields left out: equal settings give equal JSON, and
+        Snakemake, which compares params as text, reruns a stage only when they differ.
+        """
+        sections = {
+            name: dict(gearbox) if name == "gearbox" else section_json(getattr(self, name))
+            for name in sorted(set(names), key=SECTIONS.index)
+        }
+        return json.loads(json.dumps(sections, sort_keys=True))
+
+
+@dataclass(frozen=True)
+class StageSettings:
+    """The settings sections one workflow stage depends on (None: not among them)."""
+
+    study: str
+    gearbox: dict[str, Any] | None = None
+    crack: CrackSettings | None = None
+    stiffness: StiffnessSettings | None = None
+    fourier: FourierSettings | None = None
+    dynamics: DynamicsSettings | None = None
+    record: RecordSettings | None = None
+    analysis: AnalysisSettings | None = None
+    noise: NoiseSettings | None = None
+    validation: ValidationSettings | None = None
+
+    @classmethod
+    def from_json(cls, study: str, sections: Mapping[str, Any]) -> StageSettings:
+        """The typed sections of a stage's params (:meth:`StudySettings.sections_json`)."""
+        hints = typing.get_type_hints(StudySettings)
+        typed: dict[str, Any] = {}
+        for name, values in sections.items():
+            if name == "gearbox":
+                typed[name] = copy.deepcopy(dict(values))
+                continue
+            if name not in SECTIONS:
+                raise ValueError(f"unknown settings section {name!r}")
+            kind = hints[name]
+            execution = {f.name: None for f in fields(kind) if f.metadata.get("execution")}
+            typed[name] = from_mapping(kind, {**values, **execution})
+        return cls(study, **typed)
+
+    @property
+    def sections(self) -> tuple[str, ...]:
+        """Names of the sections present, in :data:`SECTIONS` order."""
+        return tuple(name for name in SECTIONS if getattr(self, name) is not None)
+
+    def as_json(self) -> dict[str, Any]:
+        """The sections present as JSON (as :meth:`StudySettings.sections_json`)."""
+        out = {}
+        for name in self.sections:
+            value = getattr(self, name)
+            out[name] = dict(value) if name == "gearbox" else section_json(value)
+        return json.loads(json.dumps(out, sort_keys=True))
+
+    def provenance(self) -> dict[str, str]:
+        """Global attributes recording what produced a file (never a wall-clock time).
+
+        ``config_sha256`` hashes the sections the file depends on, which
+        ``settings_sections`` names; ``settings_sha256`` holds each section's own hash (JSON).
+        """
+        sections = self.as_json()
+        return {
+            "study": self.study,
+            "gearcrack_version": __version__,
+            "git_commit": git_commit(),
+            "config_sha256": settings_hash(sections),
+            "settings_sections": " ".join(self.sections),
+            "settings_sha256": json.dumps(
+                {name: settings_hash(value) for name, value in sections.items()}, sort_keys=True
+            ),
+            "Conventions": "CF-1.10",
+        }
+
+
+# --- from dictionaries to dataclasses and back -------------------------------------------------
+def from_mapping(kind: type, data: Mapping[str, Any]) -> Any:
+    """The dataclass ``kind`` from a schema-validated mapping (every key present).
+
+    Lists become tuples, numbers the field's type; nested sections recurse.
+
+    Raises
+    ------
+    ValueError
+        If a key is missing or unknown (the schema check fills and rejects them first).
+    """
+    hints = typing.get_type_hints(kind)
+    keys = {f.metadata.get("key", f.name): f for f in fields(kind)}
+    unknown = set(data) - set(keys)
+    missing = set(keys) - set(data)
+    if unknown or missing:
+        raise ValueError(
+            f"{kind.__name__}: unknown keys {sorted(unknown)}, missing keys {sorted(missing)}"
+        )
+    return kind(**{f.name: _convert(hints[f.name], data[key]) for key, f in keys.items()})
+
+
+def _convert(kind: Any, value: Any) -> Any:
+    if is_dataclass(kind):
+        return from_mapping(kind, value)
+    origin, args = typing.get_origin(kind), typing.get_args(kind)
+    if origin in (typing.Union, types.UnionType):
+        (inner,) = (arg for arg in args if arg is not type(None))
+        return None if value is None else _convert(inner, value)
+    if origin is tuple:
+        kinds = [args[0]] * len(value) if args[-1] is Ellipsis else args
+        return tuple(_convert(k, v) for k, v in zip(kinds, value, strict=True))
+    if origin is Literal:
+        return str(value)
+    return kind(value) if kind in (str, float, int, bool) else copy.deepcopy(value)
+
+
+def section_json(settings: Any) -> dict[str, Any]:
+    """A section as a JSON-able dict without its execution-only fields."""
+    out = asdict(settings)
+    for f in fields(settings):
+        if f.metadata.get("execution"):
+            del out[f.name]
+    return out
+
+
+def section(name: str, values: Mapping[str, Any] | None = None) -> Any:
+    """One section from a partial mapping, checked by the schema with its defaults filled.
+
+    For scripts, notebooks and tests that need one section without a whole configuration,
+    e.g. ``section("analysis", {"baseline_levels_percent": [0, 0.1, 0.2]})``.
+
+    Raises
+    ------
+    ConfigError
+        Naming every key of ``values`` the schema rejects.
+    """
+    data = copy.deepcopy(dict(values or {}))
+    pointer = f"#/$defs/study/properties/{name}"
+    problems = schema_errors(data, "config", name, pointer)
+    if problems:
+        raise ConfigError("\n".join(problems))
+    return from_mapping(typing.get_type_hints(StudySettings)[name], data)
+
+
+def settings_hash(sections: Any) -> str:
+    """SHA-256 of settings as canonical JSON: equal settings give equal hashes."""
+    canonical = json.dumps(sections, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(canonical.encode()).hexdigest()
+
+
+@functools.cache
+def git_commit() -> str:
+    """The commit of the working tree the code runs from, or ``unknown`` outside git."""
+    here = Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True
+        )
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return out.stdout.strip()
