@@ -162,7 +162,7 @@ def test_time_domain_values_match_pure_functions(signals, residuals, indicators)
     r1 = residuals["residual_method1"].to_numpy()
     s0 = np.std(r1[0], ddof=1)
     np.testing.assert_allclose(
-        value.sel(signal="residual_method1", indicator="fgp1"), ind.fgp1(r1, s0)
+        value.sel(signal="residual_method1", indicator="fgp1"), ind.fgp1(r1, s0, k=3.0)
     )
     d = residuals["difference_signal"].to_numpy()
     np.testing.assert_allclose(value.sel(signal="original", indicator="fm4"), ind.fm4(d))
@@ -186,7 +186,7 @@ def test_change_and_references(indicators):
     np.testing.assert_allclose(
         change.sel(signal="original", indicator="kurtosis"), 100 * (k - k[0]) / k[0]
     )
-    for name in an.PERCENT_INDICATORS:
+    for name in ("fgp", "fgp1"):  # percentages already: their change is their value
         np.testing.assert_array_equal(change.sel(indicator=name), value.sel(indicator=name))
     assert np.all(np.isfinite(indicators["sigma0"])) and np.all(indicators["sigma0"] > 0)
 
@@ -199,6 +199,22 @@ def test_not_applicable_indicators_are_nan(indicators):
         assert np.all(np.isnan(value.sel(signal="residual_method2", indicator=name)))
     assert np.all(np.isnan(value.sel(signal="original", indicator="na4")))
     assert np.all(np.isfinite(value.sel(signal="residual_method1", indicator="na4")))
+
+
+def test_thesis_variant_indicators(signals, residuals, indicators):
+    variant = an.thesis_variant_indicators(signals, residuals, SETTINGS)
+    assert variant.attrs["method1_variant"] == "thesis"
+    thesis = residuals["residual_method1_thesis"].to_numpy()
+    np.testing.assert_allclose(
+        variant["indicator_value"].sel(signal="residual_method1", indicator="kurtosis"),
+        ind.kurtosis(thesis),
+        rtol=1e-13,
+    )
+    for signal in ("original", "residual_method2"):
+        xr.testing.assert_equal(
+            variant["indicator_value"].sel(signal=signal),
+            indicators["indicator_value"].sel(signal=signal),
+        )
 
 
 # --- frequency domain -------------------------------------------------------------------------

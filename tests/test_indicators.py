@@ -151,17 +151,18 @@ def test_shift_invariance(name):
     np.testing.assert_allclose(f(x + 5.0), f(x), rtol=1e-9)
 
 
-def test_registry_and_axis():
-    assert list(ind.TIME_DOMAIN_INDICATORS) == [
-        "peak",
-        "rms",
-        "crest_factor",
-        "kurtosis",
-        "s_r",
-        "s_alpha",
-    ]
+SINGLE_SIGNAL = ["peak", "rms", "crest_factor", "kurtosis", "s_r", "s_alpha"]
+
+
+def test_axis_and_moments():
     x = np.random.default_rng(16).standard_normal((4, 3, 500))
-    for name, f in ind.TIME_DOMAIN_INDICATORS.items():
+    moments = ind.Moments(x)
+    for name in SINGLE_SIGNAL + ["fm4", "m6a", "m8a"]:
+        f = getattr(ind, name)
+        # The shared moments give the values of the records themselves.
+        np.testing.assert_array_equal(f(moments), f(x), err_msg=name)
+    for name in SINGLE_SIGNAL:
+        f = getattr(ind, name)
         out = f(x)
         assert out.shape == (4, 3), name
         np.testing.assert_allclose(f(np.moveaxis(x, -1, 0), axis=0), out, rtol=1e-12)
@@ -200,12 +201,13 @@ def test_change_from_healthy():
 # --- FGP / FGP1 ------------------------------------------------------------------------------
 def test_fgp_and_fgp1_hand_example():
     x = np.array([4.0, 7.0, -11.0, 0, 0, 0, 0, 0, 0, 0])  # mean 0, sigma0 = 1: threshold 3
-    assert ind.fgp(x, 1.0) == pytest.approx(20.0)  # 4 and 7 exceed; -11 does not (one-sided)
+    assert ind.fgp(x, 1.0, k=3.0) == pytest.approx(20.0)  # 4 and 7 exceed; -11 does not (one-sided)
     # Weights: 4 -> floor(4/3) + 1 = 2, 7 -> floor(7/3) + 1 = 3, eight inliers -> 1; W = 13.
-    assert ind.fgp1(x, 1.0) == pytest.approx(100 * 5 / 13)
-    assert ind.fgp(x + 100.0, 1.0) == pytest.approx(20.0)  # threshold follows the current mean
+    assert ind.fgp1(x, 1.0, k=3.0) == pytest.approx(100 * 5 / 13)
+    # The threshold follows the current mean.
+    assert ind.fgp(x + 100.0, 1.0, k=3.0) == pytest.approx(20.0)
     assert ind.fgp(x, 1.0, k=1.0) == pytest.approx(20.0)
-    assert ind.fgp(x, 2.0) == pytest.approx(10.0)
+    assert ind.fgp(x, 2.0, k=3.0) == pytest.approx(10.0)
 
 
 def test_fgp_of_gaussian_matches_tail_probability():
@@ -214,26 +216,26 @@ def test_fgp_of_gaussian_matches_tail_probability():
     x = gaussian(rng, (n,))
     expected = 100 * stats.norm.sf(3.0)  # 0.135 %
     se = 100 * math.sqrt(stats.norm.sf(3.0) * stats.norm.cdf(3.0) / n)
-    assert abs(ind.fgp(x, 2.5) - expected) < 5 * se
+    assert abs(ind.fgp(x, 2.5, k=3.0) - expected) < 5 * se
 
 
 def test_fgp1_not_below_fgp():
     rng = np.random.default_rng(19)
     x = rng.standard_t(3, size=(20, 2000)) * rng.uniform(0.5, 3, size=(20, 1))
     sigma0 = rng.uniform(0.5, 2, size=20)
-    f, f1 = ind.fgp(x, sigma0), ind.fgp1(x, sigma0)
+    f, f1 = ind.fgp(x, sigma0, k=3.0), ind.fgp1(x, sigma0, k=3.0)
     assert f.shape == (20,)
     assert np.all(f > 0) and np.all(f1 > f) and np.all(f1 < 100)
     # Without outliers both are 0.
-    assert ind.fgp1(x, 1e6)[0] == 0.0 == ind.fgp(x, 1e6)[0]
+    assert ind.fgp1(x, 1e6, k=3.0)[0] == 0.0 == ind.fgp(x, 1e6, k=3.0)[0]
 
 
 @pytest.mark.parametrize("sigma0", [0.0, -1.0, np.nan])
 def test_fgp_rejects_degenerate_sigma0(sigma0):
     with pytest.raises(ValueError, match="sigma0"):
-        ind.fgp(np.arange(10.0), sigma0)
+        ind.fgp(np.arange(10.0), sigma0, k=3.0)
     with pytest.raises(ValueError, match="sigma0"):
-        ind.fgp1(np.arange(10.0), sigma0)
+        ind.fgp1(np.arange(10.0), sigma0, k=3.0)
 
 
 # --- frequency domain ------------------------------------------------------------------------
@@ -276,7 +278,7 @@ def test_spectral_kurtosis_closed_forms():
 
 def test_baseline_statistics_ddof():
     base = np.random.default_rng(21).standard_normal((10, 50))
-    mean, std = ind.baseline_statistics(base)
+    mean, std = ind.baseline_statistics(base, ddof=1)
     np.testing.assert_allclose(mean, base.mean(axis=0))
     np.testing.assert_allclose(std, base.std(axis=0, ddof=1))
     _, std0 = ind.baseline_statistics(base, ddof=0)
@@ -292,9 +294,11 @@ def test_small_baseline_members_never_exceed_three_sigma(ddof, n_base):
     rng = np.random.default_rng(22)
     base = rng.standard_cauchy((n_base, 5000)) ** 3  # extremely heavy-tailed
     mean, std = ind.baseline_statistics(base, ddof=ddof)
-    np.testing.assert_array_equal(ind.frequency_domain_fgp(base, mean, std), np.zeros(n_base))
+    np.testing.assert_array_equal(
+        ind.frequency_domain_fgp(base, mean, std, k=3.0), np.zeros(n_base)
+    )
     # One more spread-out dataset does exceed somewhere.
-    assert ind.frequency_domain_fgp(3 * base[0] + 1.0, mean, std) > 0
+    assert ind.frequency_domain_fgp(3 * base[0] + 1.0, mean, std, k=3.0) > 0
 
 
 def test_frequency_domain_fgp_gaussian_and_rayleigh_rates():
@@ -304,17 +308,17 @@ def test_frequency_domain_fgp_gaussian_and_rayleigh_rates():
     trials = n_test * n_bins
 
     gauss_base = scale * rng.standard_normal((n_base, n_bins)) + 10 * scale
-    mean, std = ind.baseline_statistics(gauss_base)
+    mean, std = ind.baseline_statistics(gauss_base, ddof=1)
     fgp = ind.frequency_domain_fgp(
-        scale * rng.standard_normal((n_test, n_bins)) + 10 * scale, mean, std
+        scale * rng.standard_normal((n_test, n_bins)) + 10 * scale, mean, std, k=3.0
     )
     assert fgp.shape == (n_test,)
     p = stats.norm.sf(3.0)
     assert abs(fgp.mean() / 100 - p) < 0.1 * p  # binomial s.e. 2.7 %, baseline error ~2 %
 
     ray_base = scale * rng.rayleigh(size=(n_base, n_bins))
-    mean, std = ind.baseline_statistics(ray_base)
-    fgp = ind.frequency_domain_fgp(scale * rng.rayleigh(size=(n_test, n_bins)), mean, std)
+    mean, std = ind.baseline_statistics(ray_base, ddof=1)
+    fgp = ind.frequency_domain_fgp(scale * rng.rayleigh(size=(n_test, n_bins)), mean, std, k=3.0)
     # Rayleigh(1): mean sqrt(pi/2), variance 2 - pi/2, P(R > t) = exp(-t**2 / 2).
     t = math.sqrt(math.pi / 2) + 3 * math.sqrt(2 - math.pi / 2)
     p = math.exp(-(t**2) / 2)
@@ -325,14 +329,16 @@ def test_frequency_domain_fgp_gaussian_and_rayleigh_rates():
 def test_frequency_domain_fgp_counts_bins():
     mean, std = np.zeros(4), np.ones(4)
     mag = np.array([[0.0, 3.5, 2.9, 10.0], [0.0, 0.0, 0.0, 0.0]])
-    np.testing.assert_allclose(ind.frequency_domain_fgp(mag, mean, std), [50.0, 0.0])
-    np.testing.assert_allclose(ind.frequency_domain_fgp(mag.T, mean, std, axis=0), [50.0, 0.0])
+    np.testing.assert_allclose(ind.frequency_domain_fgp(mag, mean, std, k=3.0), [50.0, 0.0])
+    np.testing.assert_allclose(
+        ind.frequency_domain_fgp(mag.T, mean, std, k=3.0, axis=0), [50.0, 0.0]
+    )
     with pytest.raises(ValueError, match="baseline_mean"):
-        ind.frequency_domain_fgp(mag, np.zeros(3), np.ones(3))
+        ind.frequency_domain_fgp(mag, np.zeros(3), np.ones(3), k=3.0)
     with pytest.raises(ValueError, match="baseline_std"):
-        ind.frequency_domain_fgp(mag, mean, np.full(4, np.nan))
+        ind.frequency_domain_fgp(mag, mean, np.full(4, np.nan), k=3.0)
     with pytest.raises(ValueError, match="baseline_std"):
-        ind.frequency_domain_fgp(mag, mean, -std)
+        ind.frequency_domain_fgp(mag, mean, -std, k=3.0)
 
 
 # --- argument checks -------------------------------------------------------------------------
@@ -346,4 +352,18 @@ def test_bad_inputs():
     with pytest.raises(ValueError, match="run_axis"):
         ind.na4(np.ones((3, 5)), run_axis=-1)
     with pytest.raises(ValueError, match="baseline_magnitudes"):
-        ind.baseline_statistics(np.ones((1, 5)))
+        ind.baseline_statistics(np.ones((1, 5)), ddof=1)
+
+
+def test_fgp_pair_of_huge_excesses_and_zero_sigma0():
+    # Excesses beyond 2**53 / n take the literal sums; sigma0 = 0 gives NaN (not an error).
+    x = np.random.default_rng(3).standard_normal((3, 2, 50))
+    x[1, 0, 7] = 1e20
+    s0 = np.array([0.5, 1e-3, 0.0])[:, None]
+    f, f1 = ind.fgp_pair(x, s0, k=3.0)
+    for i in (0, 1):
+        np.testing.assert_array_equal(f[i], ind.fgp(x[i], s0[i], k=3.0))
+        np.testing.assert_array_equal(f1[i], ind.fgp1(x[i], s0[i], k=3.0))
+    assert np.all(np.isnan(f[2])) and np.all(np.isnan(f1[2]))
+    with pytest.raises(ValueError, match="sigma0"):
+        ind.fgp_pair(x, np.nan, k=3.0)

@@ -15,9 +15,10 @@ import pytest
 import xarray as xr
 
 from gearcrack import analysis as an
+from gearcrack import detection, io, settings, tsa
 from gearcrack import indicators as ind
-from gearcrack import io, noise, settings, tsa
 from gearcrack import noise_study as ns
+from gearcrack.campaign import NOISY_INDICATORS, NOISY_SIGNALS
 from gearcrack.plotting import fig_noise_1, fig_noise_2, fig_noise_3, fig_noise_4
 from tests.test_analysis import SETTINGS, synthetic_signals
 
@@ -102,7 +103,7 @@ def test_settings_problems(bad, match):
 
 
 def test_one_sided_thresholds_need_half_the_realizations():
-    every = list(noise.NOISY_INDICATORS)
+    every = list(NOISY_INDICATORS)
     one_sided = {"false_alarm": 0.01, "rising_indicators": every}
     assert not ns.settings_problems(settings.section("noise", one_sided), RECORD)
     fewer = settings.section("noise", one_sided | {"realizations": 98})
@@ -117,7 +118,7 @@ def test_dims_units_and_attributes(dataset, signals):
     n_levels = signals.sizes["crack_level"]
     v = dataset["indicator_value"]
     assert v.dims == ("snr_db", "realization", "signal", "indicator", "crack_level")
-    assert v.shape == (3, 9, len(noise.NOISY_SIGNALS), len(noise.NOISY_INDICATORS), n_levels)
+    assert v.shape == (3, 9, len(NOISY_SIGNALS), len(NOISY_INDICATORS), n_levels)
     for name in ("detection_probability", "roc_auc", "roc_auc_signed"):
         assert dataset[name].dims == ("snr_db", "signal", "indicator", "crack_level")
     for name in ("threshold_lower", "threshold_upper", "earliest_detection_level"):
@@ -280,7 +281,8 @@ def test_detection_table_matches_the_dataset(dataset):
     assert [r["snr_db"] for r in rows] == sorted((r["snr_db"] for r in rows), reverse=True)
 
 
-def test_detection_table_semantics_on_constructed_probabilities(dataset):
+def test_detection_semantics_on_constructed_probabilities(dataset):
+    """The sustained rule on the candidates (not the baseline members) sets the table's levels."""
     ds = dataset.copy(deep=True)
     levels = ds["crack_level"].to_numpy()  # 0, .1, .2, .3 (baseline), 2, 4, 6, 8, 10, 55, 60
     prob = ds["detection_probability"]
@@ -292,6 +294,11 @@ def test_detection_table_semantics_on_constructed_probabilities(dataset):
     baseline_only = [0.0, 1.0, 1.0, 1.0] + [0.0] * 7  # baseline members are no candidates
     for name, p in (("rms", dip), ("kurtosis", late), ("s_r", never), ("peak", baseline_only)):
         prob.loc[{**sel, "indicator": name}] = p
+    # The earliest detection level as noise_dataset computes it from the probabilities.
+    cand = ds["detection_candidate"].to_numpy()
+    p = prob.transpose("snr_db", "signal", "indicator", "crack_level").to_numpy()
+    first = detection.earliest_detection(levels[cand], p[..., cand], 0.8)
+    ds["earliest_detection_level"] = (("snr_db", "signal", "indicator"), first)
     rows = {
         r["indicator"]: r
         for r in ns.noise_detection_table(ds)

@@ -96,7 +96,9 @@ def test_provenance_names_and_hashes_the_sections(thesis):
     assert set(by_section) == {"gearbox", "crack", "stiffness"}
     assert by_section["crack"] == settings.settings_hash(stage.as_json()["crack"])
     other = dataclasses.replace(thesis.settings.crack, angle_deg=40.0)
-    changed = dataclasses.replace(thesis, settings=dataclasses.replace(thesis.settings, crack=other))
+    changed = dataclasses.replace(
+        thesis, settings=dataclasses.replace(thesis.settings, crack=other)
+    )
     moved = settings.json.loads(changed.stage(["gearbox", "crack"]).provenance()["settings_sha256"])
     assert moved["gearbox"] == by_section["gearbox"] and moved["crack"] != by_section["crack"]
 

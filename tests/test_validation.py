@@ -32,10 +32,10 @@ def results(thesis_pair):
         min_section_fraction=0.0,
     )
     settings = section("analysis", {"baseline_levels_percent": [0.0, 0.1, 0.2, 0.3]})
-    indicators = analysis.indicator_dataset(
-        signals, analysis.residual_signals(signals, settings), settings
-    )
-    return validation.study_results(stiffness, signals, indicators, settings)
+    residuals = analysis.residual_signals(signals, settings)
+    indicators = analysis.indicator_dataset(signals, residuals, settings)
+    variant = analysis.thesis_variant_indicators(signals, residuals, settings)
+    return validation.study_results(stiffness, signals, indicators, variant, settings)
 
 
 def test_every_check_yields_a_row(results, tmp_path):

@@ -1,6 +1,6 @@
 """The measurement-noise study on xarray Datasets ("beyond the thesis").
 
-This module runs :func:`gearcrack.noise.noisy_indicators` on the ``signals.nc`` stage and
+This module runs the campaigns of :mod:`gearcrack.campaign` on the ``signals.nc`` stage and
 builds the ``noise.nc`` dataset and the noisy earliest-detection table:
 
 * :func:`noise_dataset` -- indicator values of many noisy monitoring campaigns at several SNRs,
@@ -16,7 +16,7 @@ detection is decided on the cracked *trend* levels (the baseline's cracked membe
 candidates).  Each level's noise is keyed by its crack level in percent, so adding levels
 leaves the noise of the others unchanged (:func:`gearcrack.noise.noise_rng`).
 
-Campaigns (:func:`gearcrack.noise.noisy_indicators`): in realization ``r`` every level is
+Campaigns (:mod:`gearcrack.campaign`): in realization ``r`` every level is
 measured once with its own noise; the campaign's Method 2 reference, sigma0 baseline records
 and spectral baseline (one record of each ``analysis.baseline_levels_percent`` level) are noisy
 measurements too.  The sigma0 of the Method 2 FGP comes from the first cracked trend level, as
@@ -26,17 +26,17 @@ healthy residual is noise and the choice hardly matters.
 
 Thresholds and detection.  For each SNR, signal and indicator the healthy level's
 realizations set the threshold at the false-alarm rate ``false_alarm``: the empirical Weibull
-quantiles (``threshold: quantile``, :func:`gearcrack.noise.threshold_quantile`) or
+quantiles (``threshold: quantile``, :func:`gearcrack.detection.threshold_quantile`) or
 ``mean +- z std`` (``gaussian``).  Direction: ``"up"`` for the indicators listed in
-``rising_indicators`` -- by default FGP, FGP1 and the frequency-domain FGP, which *count*
-exceedances of a healthy band, so that only a rise means more outliers than healthy -- and
-``"both"`` (``alpha / 2`` in each tail) for every other indicator, whose direction is not known
-before the crack is seen (the thesis's S_alpha of the Method 2 residual falls, most others
-rise).  The detection probability of a level is the fraction of its realizations beyond the
-threshold (at the healthy level it is the in-sample false-alarm rate; at the baseline's near-
-healthy members an out-of-sample check of it); the earliest detection level is the lowest
-candidate level from which the probability stays at least ``required_probability``
-(:func:`gearcrack.noise.earliest_detection`).
+``rising_indicators`` -- by default those the catalogue marks ``up``, FGP, FGP1 and the
+frequency-domain FGP, which *count* exceedances of a healthy band, so that only a rise means
+more outliers than healthy -- and ``"both"`` (``alpha / 2`` in each tail) for every other
+indicator, whose direction is not known before the crack is seen (the thesis's S_alpha of the
+Method 2 residual falls, most others rise).  The detection probability of a level is the
+fraction of its realizations beyond the threshold (at the healthy level it is the in-sample
+false-alarm rate; at the baseline's near-healthy members an out-of-sample check of it); the
+earliest detection level is the lowest candidate level from which the probability stays at
+least ``required_probability`` (:func:`gearcrack.detection.earliest_detection`).
 
 Realizations and false alarms.  An empirical tail quantile at ``alpha`` needs ``1 / alpha - 1``
 healthy realizations (``2 / alpha - 1`` for ``"both"``), otherwise it lies beyond the largest
@@ -57,7 +57,7 @@ Settings (:class:`gearcrack.settings.NoiseSettings`, the ``noise`` block of a st
 ``tsa_method``
     Interpolation of the time synchronous average (``fourier``, ``cubic``, ``linear``).
 ``false_alarm``, ``required_probability``, ``threshold``, ``rising_indicators``
-    Detection (above).
+    Detection (above); ``rising_indicators: null`` takes the catalogue's directions.
 ``example_levels_percent``
     Crack levels (nearest) of the TSA-residual example.
 ``figure_snr_db``
@@ -73,7 +73,7 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import asdict, fields
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -81,12 +81,12 @@ import numpy as np
 import xarray as xr
 
 from gearcrack import analysis as an
-from gearcrack import io, noise
+from gearcrack import campaign as cp
+from gearcrack import catalogue, detection, io, noise
 from gearcrack import tsa as tsa_mod
 from gearcrack.settings import AnalysisSettings, NoiseSettings, RecordSettings
 
 __all__ = [
-    "SIGNAL_NAMES",
     "indicator_directions",
     "nearest_snr",
     "noise_dataset",
@@ -97,49 +97,26 @@ __all__ = [
     "write_noise_detection_markdown",
 ]
 
-SIGNAL_NAMES = {
-    "original": "original signal",
-    "residual_method1": "Method 1 residual",
-    "residual_method2": "Method 2 residual",
-    "tsa_residual": "TSA residual",
-    "tsa_difference": "TSA difference signal",
-}
-"""Readable names of the ``signal`` labels."""
-
-_UNITS = {"rms": "m", "peak": "m", "fgp": "percent", "fgp1": "percent", "frequency_fgp": "percent"}
-_LONG_NAMES = {
-    "rms": "RMS about the mean (eqs 2.2, 5.1)",
-    "kurtosis": "kurtosis (eqs 2.4, 5.2)",
-    "s_r": "S_r (eq 5.3)",
-    "s_alpha": "S_alpha (eq 5.4)",
-    "crest_factor": "crest factor of the centred signal (eq 2.3)",
-    "peak": "peak level (eq 2.1)",
-    "fgp": "fault growth parameter FGP (eq 2.5)",
-    "fgp1": "weighted fault growth parameter FGP1 (eq 2.6)",
-    "fm4": "FM4 of the difference signal (eq 2.12)",
-    "na4": "NA4 of the residual (Zakrajsek 1993)",
-    "m6a": "M6A of the difference signal (Zakrajsek 1993)",
-    "m8a": "M8A of the difference signal (Zakrajsek 1993)",
-    "frequency_fgp": "frequency-domain FGP of the original signal (section 5.3)",
-}
+NOISY_SIGNALS = cp.NOISY_SIGNALS
+NOISY_INDICATORS = cp.NOISY_INDICATORS
 _LEVEL = "crack_level"
 
 
 # --- settings --------------------------------------------------------------------------------
-# Indicators that count exceedances of a healthy band: only a rise means a fault.
-_RISING = ("fgp", "fgp1", "frequency_fgp")
-
-
 def rising_indicators(settings: NoiseSettings) -> list[str]:
-    """The indicators tested one-sided (up), in indicator order; the others both ways."""
-    rising = _RISING if settings.rising_indicators is None else settings.rising_indicators
-    return [i for i in noise.NOISY_INDICATORS if i in rising]
+    """The indicators tested one-sided (up), in indicator order; the others both ways.
+
+    ``rising_indicators: null`` (the default) takes the catalogue's direction of each.
+    """
+    if settings.rising_indicators is None:
+        return [i for i in NOISY_INDICATORS if catalogue.INDICATORS[i].direction == "up"]
+    return [i for i in NOISY_INDICATORS if i in settings.rising_indicators]
 
 
 def indicator_directions(settings: NoiseSettings) -> dict[str, str]:
     """Detection direction of each indicator: ``"up"`` if rising, else ``"both"``."""
     rising = set(rising_indicators(settings))
-    return {i: ("up" if i in rising else "both") for i in noise.NOISY_INDICATORS}
+    return {i: ("up" if i in rising else "both") for i in NOISY_INDICATORS}
 
 
 def settings_problems(settings: NoiseSettings, record: RecordSettings) -> list[str]:
@@ -161,9 +138,9 @@ def settings_problems(settings: NoiseSettings, record: RecordSettings) -> list[s
             )
     elif settings.band_hz is not None:
         problems.append("band_hz: only used with noise_model: bandlimited")
-    unknown = sorted(set(settings.rising_indicators or ()) - set(noise.NOISY_INDICATORS))
+    unknown = sorted(set(settings.rising_indicators or ()) - set(NOISY_INDICATORS))
     if unknown:
-        known = ", ".join(noise.NOISY_INDICATORS)
+        known = ", ".join(NOISY_INDICATORS)
         problems.append(f"rising_indicators: unknown indicators {unknown} (known: {known})")
     if settings.threshold == "quantile":
         alpha = settings.false_alarm
@@ -199,20 +176,6 @@ def _nearest(snrs: np.ndarray, target: float) -> float:
 
 
 # --- helpers ---------------------------------------------------------------------------------
-def _frequencies(signals: xr.Dataset) -> tuple[float, float, float]:
-    try:
-        return tuple(
-            float(signals.attrs[key])
-            for key in ("sample_rate", "mesh_frequency", "shaft_frequency")
-        )
-    except KeyError as err:
-        raise ValueError(f"signals needs the attribute {err.args[0]!r}") from None
-
-
-def _level_coords(signals: xr.Dataset) -> dict[str, xr.DataArray]:
-    return {name: c for name, c in signals.coords.items() if c.dims == (_LEVEL,)}
-
-
 def _json(value: Any) -> Any:
     """A setting as JSON would hold it (tuples as lists)."""
     return list(value) if isinstance(value, tuple) else value
@@ -229,49 +192,6 @@ def _attr(value: Any) -> Any:
             return ", ".join(value)
         return [float(v) for v in value]
     return value
-
-
-def _run_snrs(
-    x: np.ndarray, snrs: Sequence[float], kwargs: Mapping[str, Any], workers: int
-) -> list[noise.NoisyIndicators]:
-    """:func:`gearcrack.noise.noisy_indicators` per SNR, ``workers`` SNRs at a time.
-
-    Each SNR has its own noise streams, so the values do not depend on how the SNRs are
-    split; numpy releases the GIL in the array work, so threads run in parallel.
-    """
-
-    def one(snr: float) -> noise.NoisyIndicators:
-        return noise.noisy_indicators(x, snr_db=[snr], **kwargs)
-
-    if workers <= 1 or len(snrs) == 1:
-        return [one(s) for s in snrs]
-    with ThreadPoolExecutor(max_workers=min(workers, len(snrs))) as pool:
-        return list(pool.map(one, snrs))
-
-
-def _thresholds(
-    healthy: np.ndarray, cfg: NoiseSettings, directions: Sequence[str]
-) -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper thresholds (snr, signal, indicator) from healthy (snr, real, sig, ind)."""
-    lower = np.full(np.delete(healthy.shape, 1), np.nan)
-    upper = np.full_like(lower, np.nan)
-    alpha = cfg.false_alarm
-    for direction in ("up", "both"):
-        cols = [j for j, d in enumerate(directions) if d == direction]
-        if not cols:
-            continue
-        h = healthy[..., cols]
-        if cfg.threshold == "quantile":
-            thr = noise.threshold_quantile(h, alpha, direction=direction, axis=1)
-        else:
-            tail = alpha / 2 if direction == "both" else alpha
-            from scipy import stats  # noqa: PLC0415 -- slow to import, only this branch needs it
-
-            z = float(stats.norm.isf(tail))
-            thr = noise.threshold_mean_ksigma(h, z, direction=direction, axis=1)
-        lower[..., cols] = thr.lower
-        upper[..., cols] = thr.upper
-    return lower, upper
 
 
 # --- the dataset -----------------------------------------------------------------------------
@@ -309,119 +229,189 @@ def noise_dataset(
         at the SNR nearest ``figure_snr_db``) on (crack_level_example, angle).  Every variable has
         ``units`` and ``long_name``; global attributes record the settings.
     """
-    cfg, acfg = settings, analysis_settings
-    sets = an.crack_level_sets(signals, acfg)
-    name = acfg.signal_variable
+    sets = an.crack_level_sets(signals, analysis_settings)
+    name = analysis_settings.signal_variable
     if name not in signals:
         raise ValueError(f"signals has no variable {name!r}")
-    signal = signals[name].transpose(_LEVEL, "time")
-    x = signal.to_numpy().astype(np.float64)
-    fs, fm, f1 = _frequencies(signals)
+    x = signals[name].transpose(_LEVEL, "time").to_numpy().astype(np.float64)
     levels = signals[_LEVEL].to_numpy().astype(np.float64)
-    trend = sets["trend_level"].to_numpy()
-    baseline = np.flatnonzero(sets["baseline_member"].to_numpy())
-    cracked_trend = np.flatnonzero(trend)[1:]
+    design = _campaign(signals, sets, settings, analysis_settings)
+    parts = _run_snrs(x, design, settings, levels.tolist(), workers)
+    result = cp.NoisyIndicators(
+        np.concatenate([p.values for p in parts]),
+        np.concatenate([p.sigma0 for p in parts]),
+        np.asarray(settings.snr_db, dtype=np.float64),
+        parts[0].level_keys,
+        parts[0].reference_rms,
+    )
+    candidates = sets["trend_level"].to_numpy() & (levels > 0)
+    stats = _detection(result.values, levels, candidates, settings)
+    example = _tsa_example(x, levels, design, settings, result.reference_rms)
+    units = signals[name].attrs.get("units", "m")
+    out = xr.Dataset(
+        _variables(result, stats, example, signals[name], design, settings),
+        coords=_coords(signals, sets, candidates, example, settings, units),
+    )
+    for var in out.data_vars.values():
+        var.encoding.update(zlib=True, complevel=4)
+    out.attrs.update(_attrs(signals, design, result, settings, analysis_settings))
+    return out
+
+
+def _campaign(
+    signals: xr.Dataset, sets: xr.Dataset, settings: NoiseSettings, analysis: AnalysisSettings
+) -> cp.Campaign:
+    """The study's monitoring campaign: sigma0 of Method 2 from the first cracked trend level."""
+    cracked_trend = np.flatnonzero(sets["trend_level"].to_numpy())[1:]
     if cracked_trend.size == 0:
         raise ValueError("the study has no cracked trend level")
-    m2_sigma0 = int(cracked_trend[0])
-    directions = indicator_directions(cfg)
-    dir_list = [directions[i] for i in noise.NOISY_INDICATORS]
-    kwargs = {
-        "realizations": cfg.realizations,
-        "seed": cfg.seed,
-        "fs": fs,
-        "mesh_frequency": fm,
-        "shaft_frequency": f1,
-        "healthy_index": 0,
-        "n_mesh_harmonics": int(acfg.n_mesh_harmonics),
-        "n_shaft_harmonics": int(acfg.n_shaft_harmonics),
-        "baseline_indices": baseline.tolist(),
-        "sigma0_index": {"residual_method2": m2_sigma0},
-        "level_keys": levels.tolist(),
-        "noise_model": cfg.noise_model,
-        "band": None if cfg.band_hz is None else tuple(cfg.band_hz),
-        "method2_reference": cfg.method2_reference,
-        "reference_records": cfg.reference_records,
-        "threshold_sigma": float(acfg.threshold_sigma),
-        "std_ddof": int(acfg.std_ddof),
-        "tsa_method": cfg.tsa_method,
-        "method1_variant": acfg.method1_variant,
-        "remove_mean": bool(acfg.remove_mean),
-    }
-    parts = _run_snrs(x, cfg.snr_db, kwargs, workers)
-    values = np.concatenate([p.values for p in parts], axis=0)
-    sigma0 = np.concatenate([p.sigma0 for p in parts], axis=0)
-    used = parts[0].settings
-    ref_rms = parts[0].reference_rms
-    snrs = np.asarray(cfg.snr_db, dtype=np.float64)
-
-    # Thresholds from the healthy realizations, detection probabilities, ROC areas.
-    lower, upper = _thresholds(values[..., 0], cfg, dir_list)
-    thr = noise.Threshold(lower[..., None], upper[..., None], "both")
-    prob = noise.detection_probability(values, thr, axis=1)
-    auc = noise.roc_auc(values[..., :1], values, axis=1)
-    auc_any = np.maximum(auc, 1 - auc)
-    candidates = trend & (levels > 0)
-    first = noise.earliest_detection(
-        levels[candidates], prob[..., candidates], cfg.required_probability
+    harmonics = an.harmonics(signals, analysis)
+    sigma0_index = dict.fromkeys(NOISY_SIGNALS, 0) | {"residual_method2": int(cracked_trend[0])}
+    return cp.Campaign(
+        harmonics=harmonics,
+        method1_variant=analysis.method1_variant,
+        threshold_sigma=analysis.threshold_sigma,
+        std_ddof=analysis.std_ddof,
+        tsa_method=settings.tsa_method,
+        samples_per_revolution=math.ceil(harmonics.fs / harmonics.shaft_frequency - 1e-9),
+        method2_reference=settings.method2_reference,
+        reference_records=settings.reference_records,
+        noise_model=settings.noise_model,
+        band_hz=settings.band_hz,
+        healthy_index=0,
+        sigma0_index=sigma0_index,
+        baseline_indices=tuple(np.flatnonzero(sets["baseline_member"].to_numpy()).tolist()),
     )
 
-    # The TSA residual example: noise-free, and realization 0 at the figure SNR.
-    ex_idx = list(dict.fromkeys(an.level_nearest(levels, p) for p in cfg.example_levels_percent))
-    angle = tsa_mod.nominal_shaft_angle(x.shape[1], fs, f1)
-    m_rev, teeth = int(used["samples_per_revolution"]), int(used["teeth"])
-    nm, ns = kwargs["n_mesh_harmonics"], kwargs["n_shaft_harmonics"]
 
-    def residual(rec: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        avg = tsa_mod.time_synchronous_average(
-            rec, angle, samples_per_revolution=m_rev, method=cfg.tsa_method
+def _run_snrs(
+    x: np.ndarray,
+    design: cp.Campaign,
+    settings: NoiseSettings,
+    keys: Sequence[float],
+    workers: int,
+) -> list[cp.NoisyIndicators]:
+    """:func:`gearcrack.campaign.noisy_indicators` per SNR, ``workers`` SNRs at a time.
+
+    Each SNR has its own noise streams, so the values do not depend on how the SNRs are
+    split; numpy releases the GIL in the array work, so threads run in parallel.
+    """
+
+    def one(snr: float) -> cp.NoisyIndicators:
+        return cp.noisy_indicators(
+            x,
+            design,
+            snr_db=[snr],
+            realizations=settings.realizations,
+            seed=settings.seed,
+            level_keys=keys,
         )
-        return tsa_mod.tsa_residual(avg.average, nm, ns, teeth), avg.angle
 
-    clean_ex, grid = residual(x[ex_idx])
-    # The noisy example at the SNR of the single-SNR figures (nearest figure_snr_db).
-    ex_snr = _nearest(snrs, cfg.figure_snr_db)
-    noise_kw: dict[str, Any] = {"reference_rms": ref_rms, "model": cfg.noise_model}
-    if cfg.noise_model == "bandlimited":
-        noise_kw.update(band=tuple(cfg.band_hz), fs=fs)
-    # Realization 0 of the study's measurement stream of each level (noise.noisy_indicators
-    # draws the measurement noise of (seed, role, snr, level key) first, realization by
-    # realization), so the example is the record behind indicator_value[..., 0, ...].
-    noisy_rec = np.stack(
+    if workers <= 1 or len(settings.snr_db) == 1:
+        return [one(s) for s in settings.snr_db]
+    with ThreadPoolExecutor(max_workers=min(workers, len(settings.snr_db))) as pool:
+        return list(pool.map(one, settings.snr_db))
+
+
+def _detection(
+    values: np.ndarray, levels: np.ndarray, candidates: np.ndarray, settings: NoiseSettings
+) -> dict[str, np.ndarray]:
+    """Healthy thresholds, detection probabilities, ROC areas and earliest detection levels."""
+    directions = indicator_directions(settings)
+    thr = detection.healthy_thresholds(
+        values[..., 0],  # the healthy level: (snr, realization, signal, indicator)
+        settings.false_alarm,
+        settings.threshold,
+        [directions[i] for i in NOISY_INDICATORS],
+        axis=1,
+    )
+    bounds = detection.Threshold(thr.lower[..., None], thr.upper[..., None], "both")
+    probability = detection.detection_probability(values, bounds, axis=1)
+    auc = detection.roc_auc(values[..., :1], values, axis=1)
+    first = detection.earliest_detection(
+        levels[candidates], probability[..., candidates], settings.required_probability
+    )
+    return {
+        "lower": thr.lower,
+        "upper": thr.upper,
+        "probability": probability,
+        "auc": auc,
+        "auc_any": np.maximum(auc, 1 - auc),
+        "first": first,
+    }
+
+
+def _tsa_example(
+    x: np.ndarray,
+    levels: np.ndarray,
+    design: cp.Campaign,
+    settings: NoiseSettings,
+    reference_rms: float,
+) -> dict[str, Any]:
+    """The TSA residual of a few levels: noise-free, and realization 0 at the figure SNR.
+
+    The noisy record is realization 0 of the study's measurement stream of each level
+    (:class:`gearcrack.noise.Stream`), so the example is the record behind
+    ``indicator_value[..., 0, ...]``.
+    """
+    index = list(
+        dict.fromkeys(an.level_nearest(levels, p) for p in settings.example_levels_percent)
+    )
+    snr = _nearest(np.asarray(settings.snr_db, dtype=np.float64), settings.figure_snr_db)
+    noisy = np.stack(
         [
-            noise.add_noise(
+            cp.measured_records(
                 x[i],
-                ex_snr,
+                snr,
                 1,
-                noise.noise_rng(cfg.seed, noise._MEASUREMENT, ex_snr, float(levels[i])),
-                **noise_kw,
+                noise.noise_rng(settings.seed, noise.Stream.MEASUREMENT, snr, float(levels[i])),
+                design.noise_options(reference_rms),
             )[0]
-            for i in ex_idx
+            for i in index
         ]
     )
-    noisy_ex, _ = residual(noisy_rec)
 
-    units = signal.attrs.get("units", "m")
-    sig_name = signal.attrs.get("long_name", name)
-    ind_units = [
-        units if _UNITS.get(i) == "m" else _UNITS.get(i, "1") for i in noise.NOISY_INDICATORS
-    ]
-    various = "various (see coordinate indicator_units)"
-    dims5 = ("snr_db", "realization", "signal", "indicator", _LEVEL)
-    dims4 = ("snr_db", "signal", "indicator", _LEVEL)
-    dims3 = ("snr_db", "signal", "indicator")
-    ex_dims = ("crack_level_example", "angle")
-    alpha = cfg.false_alarm
-    kind = cfg.threshold
-    thr_text = (
-        "Weibull empirical quantile of the healthy realizations"
-        if kind == "quantile"
-        else "mean +- z std of the healthy realizations, z = Phi^-1(1 - tail)"
-    )
-    coords = {
+    def residual(records: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        average = tsa_mod.time_synchronous_average(
+            records,
+            design.angle,
+            samples_per_revolution=design.samples_per_revolution,
+            method=design.tsa_method,
+        )
+        h = design.harmonics
+        return (
+            tsa_mod.tsa_residual(
+                average.average, h.n_mesh_harmonics, h.n_shaft_harmonics, design.teeth
+            ),
+            average.angle,
+        )
+
+    clean, grid = residual(x[index])
+    return {"index": index, "snr": snr, "clean": clean, "noisy": residual(noisy)[0], "grid": grid}
+
+
+def _threshold_text(settings: NoiseSettings) -> str:
+    if settings.threshold == "quantile":
+        return "Weibull empirical quantile of the healthy realizations"
+    return "mean +- z std of the healthy realizations, z = Phi^-1(1 - tail)"
+
+
+def _coords(
+    signals: xr.Dataset,
+    sets: xr.Dataset,
+    candidates: np.ndarray,
+    example: Mapping[str, Any],
+    settings: NoiseSettings,
+    units: str,
+) -> dict[str, Any]:
+    directions = indicator_directions(settings)
+    entries = [catalogue.INDICATORS[i] for i in NOISY_INDICATORS]
+    ex_idx = example["index"]
+    levels = signals[_LEVEL].to_numpy().astype(np.float64)
+    return {
         "snr_db": (
             "snr_db",
-            snrs,
+            np.asarray(settings.snr_db, dtype=np.float64),
             {
                 "units": "dB",
                 "long_name": "signal-to-noise ratio, 20 log10(healthy AC RMS / noise std)",
@@ -429,32 +419,32 @@ def noise_dataset(
         ),
         "realization": (
             "realization",
-            np.arange(cfg.realizations),
+            np.arange(settings.realizations),
             {"units": "1", "long_name": "monitoring campaign (independent noise)"},
         ),
-        "signal": ("signal", list(noise.NOISY_SIGNALS), {"long_name": "analysed signal"}),
+        "signal": ("signal", list(NOISY_SIGNALS), {"long_name": "analysed signal"}),
         "signal_long_name": (
             "signal",
-            [SIGNAL_NAMES[s] for s in noise.NOISY_SIGNALS],
+            [catalogue.SIGNAL_NAMES[s] for s in NOISY_SIGNALS],
             {"long_name": "description of the analysed signal"},
         ),
-        "indicator": ("indicator", list(noise.NOISY_INDICATORS), {"long_name": "indicator"}),
+        "indicator": ("indicator", list(NOISY_INDICATORS), {"long_name": "indicator"}),
         "indicator_units": (
             "indicator",
-            ind_units,
+            [entry.units_of(units) for entry in entries],
             {"long_name": "units of indicator_value and thresholds per indicator"},
         ),
         "indicator_long_name": (
             "indicator",
-            [_LONG_NAMES[i] for i in noise.NOISY_INDICATORS],
+            [entry.long_name for entry in entries],
             {"long_name": "description of the indicator"},
         ),
         "detection_direction": (
             "indicator",
-            dir_list,
+            [directions[i] for i in NOISY_INDICATORS],
             {"long_name": "direction of the detection threshold (up: one-sided; both: two tails)"},
         ),
-        **_level_coords(signals),
+        **an.level_coords(signals),
         **sets.coords,
         "detection_candidate": (
             _LEVEL,
@@ -475,58 +465,74 @@ def noise_dataset(
         ),
         "angle": (
             "angle",
-            grid,
+            example["grid"],
             {"units": "rad", "long_name": "shaft angle of the averaged revolution (theta_1)"},
         ),
     }
-    data = {
+
+
+def _variables(
+    result: cp.NoisyIndicators,
+    stats: Mapping[str, np.ndarray],
+    example: Mapping[str, Any],
+    signal: xr.DataArray,
+    design: cp.Campaign,
+    settings: NoiseSettings,
+) -> dict[str, Any]:
+    units = signal.attrs.get("units", "m")
+    name, long_name = signal.name, signal.attrs.get("long_name", signal.name)
+    various = "various (see coordinate indicator_units)"
+    dims4 = ("snr_db", "signal", "indicator", _LEVEL)
+    dims3 = ("snr_db", "signal", "indicator")
+    example_dims = ("crack_level_example", "angle")
+    thresholds = _threshold_text(settings)
+    m2_level = float(signal[_LEVEL][design.sigma0_index["residual_method2"]])
+    return {
         "indicator_value": (
-            dims5,
-            values,
+            ("snr_db", "realization", "signal", "indicator", _LEVEL),
+            result.values,
             {
                 "units": various,
                 "long_name": "condition indicator of noisy realizations",
-                "not_applicable": "NaN: fm4, m6a, m8a on original (its difference signal) and "
-                "tsa_difference only; na4 on the residual rows only; frequency_fgp on "
-                "original only",
+                "not_applicable": catalogue.applicability(NOISY_SIGNALS, NOISY_INDICATORS),
             },
         ),
         "sigma0": (
             ("snr_db", "realization", "signal"),
-            sigma0,
+            result.sigma0,
             {
                 "units": units,
                 "long_name": "baseline spread sigma0 of FGP and FGP1 (a noisy baseline record)",
                 "comment": "healthy record; Method 2: the first cracked trend level "
-                f"({levels[m2_sigma0]:.4g} %), as gearcrack.analysis",
+                f"({m2_level:.4g} %), as gearcrack.analysis",
             },
         ),
         "noise_std": (
             ("snr_db",),
-            np.array([noise.noise_std(ref_rms, s) for s in snrs]),
+            np.array([noise.noise_std(result.reference_rms, s) for s in settings.snr_db]),
             {"units": units, "long_name": f"standard deviation of the added noise on {name}"},
         ),
         "threshold_lower": (
             dims3,
-            lower,
+            stats["lower"],
             {
                 "units": various,
-                "long_name": f"lower detection threshold ({thr_text}); -inf for direction up",
-                "false_alarm": alpha,
+                "long_name": f"lower detection threshold ({thresholds}); -inf for direction up",
+                "false_alarm": settings.false_alarm,
             },
         ),
         "threshold_upper": (
             dims3,
-            upper,
+            stats["upper"],
             {
                 "units": various,
-                "long_name": f"upper detection threshold ({thr_text})",
-                "false_alarm": alpha,
+                "long_name": f"upper detection threshold ({thresholds})",
+                "false_alarm": settings.false_alarm,
             },
         ),
         "detection_probability": (
             dims4,
-            prob,
+            stats["probability"],
             {
                 "units": "1",
                 "long_name": "fraction of realizations beyond the healthy threshold",
@@ -535,7 +541,7 @@ def noise_dataset(
         ),
         "roc_auc": (
             dims4,
-            auc_any,
+            stats["auc_any"],
             {
                 "units": "1",
                 "long_name": "area under the ROC curve against healthy, direction-agnostic "
@@ -544,7 +550,7 @@ def noise_dataset(
         ),
         "roc_auc_signed": (
             dims4,
-            auc,
+            stats["auc"],
             {
                 "units": "1",
                 "long_name": "area under the ROC curve against healthy, "
@@ -553,76 +559,77 @@ def noise_dataset(
         ),
         "earliest_detection_level": (
             dims3,
-            first,
+            stats["first"],
             {
                 "units": "percent",
                 "long_name": "lowest candidate crack level from which the detection "
-                f"probability stays >= {cfg.required_probability:g} (NaN: not detected)",
+                f"probability stays >= {settings.required_probability:g} (NaN: not detected)",
             },
         ),
         "tsa_residual_example": (
-            ex_dims,
-            clean_ex,
+            example_dims,
+            example["clean"],
             {
                 "units": units,
-                "long_name": f"TSA residual of {sig_name} over one revolution, noise-free",
+                "long_name": f"TSA residual of {long_name} over one revolution, noise-free",
             },
         ),
         "tsa_residual_example_noisy": (
-            ex_dims,
-            noisy_ex,
+            example_dims,
+            example["noisy"],
             {
                 "units": units,
-                "long_name": f"TSA residual of {sig_name} over one revolution, realization 0 "
-                f"at SNR {ex_snr:g} dB",
-                "snr_db": ex_snr,
+                "long_name": f"TSA residual of {long_name} over one revolution, realization 0 "
+                f"at SNR {example['snr']:g} dB",
+                "snr_db": example["snr"],
             },
         ),
     }
-    out = xr.Dataset(data, coords=coords)
-    for var in out.data_vars.values():
-        var.encoding.update(zlib=True, complevel=4)
-    analysis_used = {
-        key: _json(getattr(acfg, key))
-        for key in (
-            "signal_variable",
-            "n_mesh_harmonics",
-            "n_shaft_harmonics",
-            "method1_variant",
-            "remove_mean",
-            "baseline_levels_percent",
-            "threshold_sigma",
-            "std_ddof",
-        )
+
+
+_ANALYSIS_RECORDED = (
+    "signal_variable",
+    "n_mesh_harmonics",
+    "n_shaft_harmonics",
+    "method1_variant",
+    "remove_mean",
+    "baseline_levels_percent",
+    "threshold_sigma",
+    "std_ddof",
+)
+
+
+def _attrs(
+    signals: xr.Dataset,
+    design: cp.Campaign,
+    result: cp.NoisyIndicators,
+    settings: NoiseSettings,
+    analysis: AnalysisSettings,
+) -> dict[str, Any]:
+    """The settings and derived quantities noise.nc records."""
+    fs, fm, f1 = an.record_frequencies(signals)
+    used = {key: _json(value) for key, value in asdict(settings).items()}
+    used["rising_indicators"] = rising_indicators(settings)
+    analysis_used = {key: _json(getattr(analysis, key)) for key in _ANALYSIS_RECORDED}
+    level = signals[_LEVEL].to_numpy()[design.sigma0_index["residual_method2"]]
+    return {
+        "title": "condition indicators under measurement noise (beyond the thesis)",
+        "signal_variable": analysis.signal_variable,
+        "sample_rate": fs,
+        "mesh_frequency": fm,
+        "shaft_frequency": f1,
+        "reference_rms": result.reference_rms,
+        "teeth": design.teeth,
+        "samples_per_revolution": design.samples_per_revolution,
+        "method2_sigma0_level_percent": float(level),
+        "threshold_kind": settings.threshold,
+        **{f"noise_{k}": _attr(v) for k, v in used.items()},
+        "false_alarm": settings.false_alarm,
+        "required_probability": settings.required_probability,
+        "figure_snr_db": settings.figure_snr_db,
+        **{f"analysis_{k}": _attr(v) for k, v in analysis_used.items()},
+        "settings_json": json.dumps({"noise": used, "analysis": analysis_used}, sort_keys=True),
     }
-    noise_used = {
-        key: _json(value) for key, value in asdict(cfg).items() if key != "rising_indicators"
-    }
-    noise_used["rising_indicators"] = rising_indicators(cfg)
-    noise_used = {f.name: noise_used[f.name] for f in fields(cfg)}
-    out.attrs.update(
-        {
-            "title": "condition indicators under measurement noise (beyond the thesis)",
-            "signal_variable": name,
-            "sample_rate": fs,
-            "mesh_frequency": fm,
-            "shaft_frequency": f1,
-            "reference_rms": ref_rms,
-            "teeth": teeth,
-            "samples_per_revolution": m_rev,
-            "method2_sigma0_level_percent": float(levels[m2_sigma0]),
-            "threshold_kind": kind,
-            **{f"noise_{k}": _attr(v) for k, v in noise_used.items()},
-            "false_alarm": alpha,
-            "required_probability": cfg.required_probability,
-            "figure_snr_db": cfg.figure_snr_db,
-            **{f"analysis_{k}": _attr(v) for k, v in analysis_used.items()},
-            "settings_json": json.dumps(
-                {"noise": noise_used, "analysis": analysis_used}, sort_keys=True
-            ),
-        }
-    )
-    return out
 
 
 # --- the detection table ---------------------------------------------------------------------
@@ -647,47 +654,39 @@ def noise_detection_table(ds: xr.Dataset) -> list[dict[str, Any]]:
         ``first_level_percent`` (float or None) and ``crack_id`` (str or None), in the order of
         the dataset's SNRs, signals and indicators.
     """
-    cfg = {
+    common = {
         "false_alarm": float(ds.attrs["false_alarm"]),
         "required_probability": float(ds.attrs["required_probability"]),
-        "threshold": str(ds.attrs["threshold_kind"]),
+        "threshold_kind": str(ds.attrs["threshold_kind"]),
     }
     levels = ds[_LEVEL].to_numpy()
-    cand = ds["detection_candidate"].to_numpy().astype(bool)
-    ids = (
-        ds["crack_id"].to_numpy()[cand].astype(str).tolist()
-        if "crack_id" in ds.coords
-        else [None] * int(cand.sum())
-    )
-    prob = ds["detection_probability"].transpose("snr_db", "signal", "indicator", _LEVEL)
-    prob = prob.to_numpy()
-    first = noise.earliest_detection(levels[cand], prob[..., cand], cfg["required_probability"])
+    ids = ds["crack_id"].to_numpy().astype(str) if "crack_id" in ds.coords else None
+    first = ds["earliest_detection_level"].transpose("snr_db", "signal", "indicator").to_numpy()
     value = ds["indicator_value"].transpose("snr_db", "realization", "signal", "indicator", _LEVEL)
     applicable = ~np.all(np.isnan(value.to_numpy()), axis=(1, 4))
+    snrs = ds["snr_db"].to_numpy().tolist()
+    signals = ds["signal"].to_numpy().astype(str).tolist()
+    indicators = ds["indicator"].to_numpy().astype(str).tolist()
     directions = ds["detection_direction"].to_numpy().astype(str)
     rows = []
-    for si, snr in enumerate(ds["snr_db"].to_numpy().tolist()):
-        for gi, signal in enumerate(ds["signal"].to_numpy().astype(str).tolist()):
-            for ii, indicator in enumerate(ds["indicator"].to_numpy().astype(str).tolist()):
-                if not applicable[si, gi, ii]:
-                    continue
-                f = float(first[si, gi, ii])
-                detected = not math.isnan(f)
-                j = int(np.flatnonzero(levels[cand] == f)[0]) if detected else None
-                rows.append(
-                    {
-                        "snr_db": float(snr),
-                        "signal": signal,
-                        "indicator": indicator,
-                        "direction": directions[ii],
-                        "false_alarm": cfg["false_alarm"],
-                        "required_probability": cfg["required_probability"],
-                        "threshold_kind": cfg["threshold"],
-                        "detected": detected,
-                        "first_level_percent": f if detected else None,
-                        "crack_id": ids[j] if detected else None,
-                    }
-                )
+    for si, gi, ii in np.ndindex(first.shape):
+        if not applicable[si, gi, ii]:
+            continue
+        level = float(first[si, gi, ii])
+        detected = not math.isnan(level)
+        crack_id = ids[np.flatnonzero(levels == level)[0]] if detected and ids is not None else None
+        rows.append(
+            {
+                "snr_db": float(snrs[si]),
+                "signal": signals[gi],
+                "indicator": indicators[ii],
+                "direction": directions[ii],
+                **common,
+                "detected": detected,
+                "first_level_percent": level if detected else None,
+                "crack_id": crack_id,
+            }
+        )
     return rows
 
 
@@ -768,7 +767,7 @@ def write_noise_detection_markdown(
             first = row["first_level_percent"]
             cells.append("-" if first is None else f"{first:.2f}")
         lines.append(
-            f"| {SIGNAL_NAMES.get(signal, signal)} | {indicator} | {direction} | "
+            f"| {catalogue.SIGNAL_NAMES.get(signal, signal)} | {indicator} | {direction} | "
             + " | ".join(cells)
             + " |"
         )
@@ -780,7 +779,7 @@ def write_noise_detection_markdown(
             continue
         best = min(r["first_level_percent"] for r in found)
         who = ", ".join(
-            f"{r['indicator']} ({SIGNAL_NAMES.get(r['signal'], r['signal'])})"
+            f"{r['indicator']} ({catalogue.SIGNAL_NAMES.get(r['signal'], r['signal'])})"
             for r in found
             if r["first_level_percent"] == best
         )

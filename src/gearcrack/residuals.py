@@ -19,12 +19,17 @@ and its leakage into neighbouring bins is *not* removed.
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gearcrack._checks import as_signal, count, positive
+
 __all__ = [
+    "Harmonics",
     "difference_signal",
     "harmonic_bins",
     "residual_method1",
@@ -38,32 +43,6 @@ Variant = Literal["two_sided", "thesis"]
 _VARIANTS = ("two_sided", "thesis")
 # Relative slack so that a harmonic computed exactly at fs/2 is not rejected by round-off.
 _NYQUIST_RTOL = 1e-12
-
-
-def _as_signal(x: ArrayLike, name: str) -> FloatArray:
-    """Return ``x`` as a float64 array with at least two samples on its last axis."""
-    arr = np.asarray(x)
-    if np.iscomplexobj(arr):
-        raise ValueError(f"{name} must be real-valued, got dtype {arr.dtype}")
-    arr = arr.astype(np.float64, copy=False)
-    if arr.ndim == 0 or arr.shape[-1] < 2:
-        raise ValueError(f"{name} must have >= 2 samples on its last axis, got shape {arr.shape}")
-    return arr
-
-
-def _positive(value: float, name: str) -> float:
-    """Return ``value`` as a float, raising unless it is finite and > 0."""
-    out = float(value)
-    if not np.isfinite(out) or out <= 0:
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    return out
-
-
-def _count(value: int, name: str) -> int:
-    """Return ``value`` as an int, raising unless it is a non-negative integer."""
-    if isinstance(value, bool) or int(value) != value or value < 0:
-        raise ValueError(f"{name} must be a non-negative integer, got {value!r}")
-    return int(value)
 
 
 def _broadcasts_to(shape: tuple[int, ...], target: tuple[int, ...]) -> bool:
@@ -116,18 +95,18 @@ def harmonic_bins(
         If a requested frequency lies above the Nyquist frequency ``fs / 2``, or rounds to the DC
         bin (at or below the resolution ``fs / n``), or an argument is out of range.
     """
-    n = _count(n, "n")
+    n = count(n, "n")
     if n < 2:
         raise ValueError(f"n must be >= 2, got {n}")
-    fs = _positive(fs, "fs")
-    fundamental = _positive(fundamental, "fundamental")
-    n_harmonics = _count(n_harmonics, "n_harmonics")
-    n_sidebands = _count(n_sidebands, "n_sidebands")
+    fs = positive(fs, "fs")
+    fundamental = positive(fundamental, "fundamental")
+    n_harmonics = count(n_harmonics, "n_harmonics")
+    n_sidebands = count(n_sidebands, "n_sidebands")
     spacing = 0.0
     if n_sidebands > 0:
         if sideband_spacing is None:
             raise ValueError("sideband_spacing is required when n_sidebands > 0")
-        spacing = _positive(sideband_spacing, "sideband_spacing")
+        spacing = positive(sideband_spacing, "sideband_spacing")
     orders = np.arange(1, n_harmonics + 1)
     offsets = np.arange(-n_sidebands, n_sidebands + 1)
     freqs = orders[:, None] * fundamental + offsets[None, :] * spacing
@@ -150,25 +129,123 @@ def harmonic_bins(
     return np.unique(np.minimum(bins, n // 2)).astype(np.intp)
 
 
-def _remove_bins(x: FloatArray, bins: IntArray, variant: str, remove_mean: bool) -> FloatArray:
-    """Zero the given non-negative-frequency bins of ``x`` and transform back."""
-    if remove_mean:
-        bins = np.union1d(bins, [0]).astype(np.intp)
-    n = x.shape[-1]
-    if variant == "two_sided":
-        # rfft/irfft = zeroing bin k and its twin n - k, so the result is exactly real.
-        spectrum = np.fft.rfft(x, axis=-1)
-        spectrum[..., bins] = 0.0
-        return np.fft.irfft(spectrum, n=n, axis=-1)
-    # Thesis: only bin k of the full FFT is zeroed, its twin n - k survives.
-    spectrum = np.fft.fft(x, axis=-1)
-    spectrum[..., bins] = 0.0
-    return np.fft.ifft(spectrum, axis=-1).real
-
-
 def _check_variant(variant: str) -> None:
     if variant not in _VARIANTS:
         raise ValueError(f"variant must be one of {_VARIANTS}, got {variant!r}")
+
+
+@dataclass(frozen=True)
+class Harmonics:
+    """The regular components of a record as FFT bins, and the signals that remove them.
+
+    For records of ``n`` samples at ``fs``: the mesh harmonics ``r f_m`` (``r = 1 ..
+    n_mesh_harmonics``), their first-order sidebands ``r f_m +- f_1`` and the shaft harmonics
+    ``l f_1`` (``l = 1 .. n_shaft_harmonics``), each at the bin nearest its frequency
+    (:func:`harmonic_bins`).  :meth:`method1`, :meth:`difference` and :meth:`regular` work from
+    one spectrum ``rfft(x)`` that the caller may pass in, so a record is transformed once for
+    all of them (and for the frequency-domain indicators).
+
+    Parameters
+    ----------
+    n
+        Samples per record.
+    fs
+        Sample rate [Hz].
+    mesh_frequency, shaft_frequency
+        Mesh frequency f_m and shaft frequency f_1 [Hz].
+    n_mesh_harmonics, n_shaft_harmonics
+        Highest removed orders of f_m and f_1.
+    remove_mean
+        Also zero the DC bin in the residual and the difference signal.
+    """
+
+    n: int
+    fs: float
+    mesh_frequency: float
+    shaft_frequency: float
+    n_mesh_harmonics: int
+    n_shaft_harmonics: int
+    remove_mean: bool
+
+    @functools.cached_property
+    def mesh(self) -> IntArray:
+        """Bins of the mesh harmonics."""
+        return harmonic_bins(self.n, self.fs, self.mesh_frequency, self.n_mesh_harmonics)
+
+    @functools.cached_property
+    def shaft(self) -> IntArray:
+        """Bins of the shaft harmonics."""
+        return harmonic_bins(self.n, self.fs, self.shaft_frequency, self.n_shaft_harmonics)
+
+    @functools.cached_property
+    def sidebands(self) -> IntArray:
+        """Bins of the mesh harmonics and their first-order sidebands."""
+        return harmonic_bins(
+            self.n,
+            self.fs,
+            self.mesh_frequency,
+            self.n_mesh_harmonics,
+            sideband_spacing=self.shaft_frequency,
+            n_sidebands=1,
+        )
+
+    @functools.cached_property
+    def method1_bins(self) -> IntArray:
+        """Bins Method 1 zeroes: mesh and shaft harmonics (and DC with ``remove_mean``)."""
+        return self._with_dc(np.union1d(self.mesh, self.shaft))
+
+    @functools.cached_property
+    def difference_bins(self) -> IntArray:
+        """Bins the difference signal zeroes: Method 1's and the first-order sidebands."""
+        return self._with_dc(np.union1d(self.sidebands, self.shaft))
+
+    def _with_dc(self, bins: np.ndarray) -> IntArray:
+        return np.union1d(bins, [0] if self.remove_mean else []).astype(np.intp)
+
+    def spectrum(self, x: ArrayLike) -> np.ndarray:
+        """``rfft`` of the records ``x`` (time last), checked."""
+        arr = as_signal(x, "signal")
+        if arr.shape[-1] != self.n:
+            raise ValueError(f"records of {self.n} samples expected, got shape {arr.shape}")
+        return np.fft.rfft(arr, axis=-1)
+
+    def method1(
+        self, x: ArrayLike, variant: Variant, spectrum: np.ndarray | None = None
+    ) -> FloatArray:
+        """The Method 1 residual of ``x`` (:func:`residual_method1`)."""
+        _check_variant(variant)
+        if variant == "thesis":
+            # Only bin k of the full FFT is zeroed, its twin n - k survives.
+            full = np.fft.fft(as_signal(x, "signal"), axis=-1)
+            full[..., self.method1_bins] = 0.0
+            return np.fft.ifft(full, axis=-1).real
+        return self._without(x, self.method1_bins, spectrum)
+
+    def difference(self, x: ArrayLike, spectrum: np.ndarray | None = None) -> FloatArray:
+        """The difference signal of ``x`` (:func:`difference_signal`)."""
+        return self._without(x, self.difference_bins, spectrum)
+
+    def regular(self, x: ArrayLike, spectrum: np.ndarray | None = None) -> FloatArray:
+        """The regular meshing signal of ``x``: its mesh harmonics alone (zero mean)."""
+        spectrum = self.spectrum(x) if spectrum is None else spectrum
+        kept = np.zeros_like(spectrum)
+        kept[..., self.mesh] = spectrum[..., self.mesh]
+        return np.fft.irfft(kept, n=self.n, axis=-1)
+
+    def mesh_amplitudes(self, spectrum: np.ndarray) -> FloatArray:
+        """Amplitudes of the mesh harmonics from ``spectrum = rfft(x)``, harmonics last.
+
+        ``2 |X_k| / n`` (``|X_k| / n`` at the Nyquist bin): a component ``A cos(2 pi f t)``
+        on bin k gives A.
+        """
+        scale = np.where(2 * self.mesh == self.n, 1.0, 2.0) / self.n
+        return np.abs(spectrum[..., self.mesh]) * scale
+
+    def _without(self, x: ArrayLike, bins: np.ndarray, spectrum: np.ndarray | None) -> FloatArray:
+        # rfft/irfft = zeroing bin k and its twin n - k, so the result is exactly real.
+        kept = self.spectrum(x) if spectrum is None else spectrum.copy()
+        kept[..., bins] = 0.0
+        return np.fft.irfft(kept, n=self.n, axis=-1)
 
 
 def residual_method1(
@@ -176,11 +253,11 @@ def residual_method1(
     fs: float,
     mesh_frequency: float,
     shaft_frequency: float,
-    n_mesh_harmonics: int = 8,
-    n_shaft_harmonics: int = 10,
-    variant: Variant = "two_sided",
+    n_mesh_harmonics: int,
+    n_shaft_harmonics: int,
+    variant: Variant,
     *,
-    remove_mean: bool = False,
+    remove_mean: bool,
 ) -> FloatArray:
     """Residual signal by spectral removal of the regular components (thesis section 5.2.1).
 
@@ -199,7 +276,7 @@ def residual_method1(
     n_mesh_harmonics, n_shaft_harmonics
         Highest removed harmonic order of fm and of f1.
     variant
-        ``"two_sided"`` (default) removes each component together with its negative-frequency
+        ``"two_sided"`` removes each component together with its negative-frequency
         twin (``rfft``/``irfft``); the residual is real to machine precision.
         ``"thesis"`` reproduces the thesis: only the positive-frequency bins of the full complex
         FFT are zeroed and the real part of the inverse FFT is kept (the thesis drops the
@@ -209,7 +286,7 @@ def residual_method1(
         i.e. ``thesis = (signal + two_sided) / 2`` when ``remove_mean`` is False.  A component
         exactly at fs/2 is its own twin and is removed fully in both variants.
     remove_mean
-        Also zero the DC bin.  Default False: the thesis removes only the harmonics, and its
+        Also zero the DC bin.  The thesis does not (False): it removes only the harmonics, and its
         remark that the dropped imaginary part is "10^3 smaller" than the real part fits a real
         part dominated by the static deflection (several um) against half the removed vibration
         (hundredths of a um); with the mean removed both parts would be of the same order.  The
@@ -225,14 +302,17 @@ def residual_method1(
     ValueError
         For bad arguments or a removed harmonic above the Nyquist frequency.
     """
-    x = _as_signal(signal, "signal")
-    _check_variant(variant)
-    n = x.shape[-1]
-    bins = np.union1d(
-        harmonic_bins(n, fs, mesh_frequency, n_mesh_harmonics),
-        harmonic_bins(n, fs, shaft_frequency, n_shaft_harmonics),
-    ).astype(np.intp)
-    return _remove_bins(x, bins, variant, remove_mean)
+    x = as_signal(signal, "signal")
+    harmonics = Harmonics(
+        x.shape[-1],
+        fs,
+        mesh_frequency,
+        shaft_frequency,
+        n_mesh_harmonics,
+        n_shaft_harmonics,
+        remove_mean,
+    )
+    return harmonics.method1(x, variant)
 
 
 def difference_signal(
@@ -240,10 +320,10 @@ def difference_signal(
     fs: float,
     mesh_frequency: float,
     shaft_frequency: float,
-    n_mesh_harmonics: int = 8,
-    n_shaft_harmonics: int = 10,
+    n_mesh_harmonics: int,
+    n_shaft_harmonics: int,
     *,
-    remove_mean: bool = False,
+    remove_mean: bool,
 ) -> FloatArray:
     """Difference signal: residual without the first-order sidebands (thesis section 2.2.2).
 
@@ -275,13 +355,17 @@ def difference_signal(
     ValueError
         For bad arguments or a removed component above the Nyquist frequency.
     """
-    x = _as_signal(signal, "signal")
-    n = x.shape[-1]
-    mesh = harmonic_bins(
-        n, fs, mesh_frequency, n_mesh_harmonics, sideband_spacing=shaft_frequency, n_sidebands=1
+    x = as_signal(signal, "signal")
+    harmonics = Harmonics(
+        x.shape[-1],
+        fs,
+        mesh_frequency,
+        shaft_frequency,
+        n_mesh_harmonics,
+        n_shaft_harmonics,
+        remove_mean,
     )
-    shaft = harmonic_bins(n, fs, shaft_frequency, n_shaft_harmonics)
-    return _remove_bins(x, np.union1d(mesh, shaft).astype(np.intp), "two_sided", remove_mean)
+    return harmonics.difference(x)
 
 
 def residual_method2(
@@ -322,8 +406,8 @@ def residual_method2(
     ValueError
         If only one of the angle arrays is given, or shapes do not match.
     """
-    x = _as_signal(signal, "signal")
-    h = _as_signal(healthy, "healthy")
+    x = as_signal(signal, "signal")
+    h = as_signal(healthy, "healthy")
     if (shaft_angle is None) != (healthy_shaft_angle is None):
         raise ValueError("give both shaft_angle and healthy_shaft_angle, or neither")
     if shaft_angle is None or healthy_shaft_angle is None:

@@ -46,6 +46,8 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gearcrack._checks import as_signal, count, positive
+
 __all__ = [
     "TimeSynchronousAverage",
     "WholeRevolutionRecord",
@@ -92,29 +94,6 @@ class WholeRevolutionRecord(NamedTuple):
 
 
 # --- helpers ---------------------------------------------------------------------------------
-def _as_signal(x: ArrayLike, name: str) -> FloatArray:
-    arr = np.asarray(x)
-    if np.iscomplexobj(arr):
-        raise ValueError(f"{name} must be real-valued, got dtype {arr.dtype}")
-    arr = arr.astype(np.float64, copy=False)
-    if arr.ndim == 0 or arr.shape[-1] < 2:
-        raise ValueError(f"{name} must have >= 2 samples on its last axis, got shape {arr.shape}")
-    return arr
-
-
-def _count(value: int, name: str, minimum: int = 0) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
-
-
-def _positive(value: float, name: str) -> float:
-    out = float(value)
-    if not (math.isfinite(out) and out > 0):
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    return out
-
-
 def _fourier_resample(x: FloatArray, n_out: int, spectrum: np.ndarray | None = None) -> FloatArray:
     """Samples of the trigonometric interpolant of the periodic record ``x`` at ``n_out`` points.
 
@@ -199,9 +178,9 @@ def nominal_shaft_angle(
     numpy.ndarray of float64
         Unwrapped shaft angle of every sample.
     """
-    n = _count(n_samples, "n_samples", 1)
-    fs = _positive(sample_rate, "sample_rate")
-    f1 = _positive(shaft_frequency, "shaft_frequency")
+    n = count(n_samples, "n_samples", 1)
+    fs = positive(sample_rate, "sample_rate")
+    f1 = positive(shaft_frequency, "shaft_frequency")
     return float(phase) + 2 * np.pi * f1 * np.arange(n) / fs
 
 
@@ -240,9 +219,9 @@ def whole_revolution_record(
         If no whole revolution fits in ``duration`` (with ``exact``: none with an integer
         number of samples).
     """
-    t = _positive(duration, "duration")
-    f1 = _positive(shaft_frequency, "shaft_frequency")
-    fs = _positive(sample_rate, "sample_rate")
+    t = positive(duration, "duration")
+    f1 = positive(shaft_frequency, "shaft_frequency")
+    fs = positive(sample_rate, "sample_rate")
     # Slack so that a duration of exactly R / f1 is not lost to round-off.
     r_max = math.floor(t * f1 * (1 + 1e-12))
     per_rev = fs / f1
@@ -327,10 +306,10 @@ def time_synchronous_average(
         revolutions available, or (``"fourier"``) the angles are not equally spaced or do not
         span a whole number of revolutions.
     """
-    x = _as_signal(signal, "signal")
+    x = as_signal(signal, "signal")
     n = x.shape[-1]
     theta = _shaft_angle(shaft_angle, n)
-    m = _count(samples_per_revolution, "samples_per_revolution", 2)
+    m = count(samples_per_revolution, "samples_per_revolution", 2)
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     if spectrum is not None:
@@ -357,7 +336,7 @@ def time_synchronous_average(
     if revolutions is None:
         used = available
     else:
-        used = _count(revolutions, "revolutions", 1)
+        used = count(revolutions, "revolutions", 1)
         if used > available:
             raise ValueError(
                 f"revolutions={used} exceeds the {available} whole revolutions in the record"
@@ -406,7 +385,7 @@ def synchronous_component(signal: ArrayLike, shaft_angle: ArrayLike) -> FloatArr
     ValueError
         If the record is not uniformly sampled over a whole number of revolutions.
     """
-    x = _as_signal(signal, "signal")
+    x = as_signal(signal, "signal")
     n = x.shape[-1]
     revs = _whole_revolutions_uniform(_shaft_angle(shaft_angle, n))
     spectrum = np.fft.rfft(x, axis=-1)
@@ -439,9 +418,9 @@ def removed_orders(
     numpy.ndarray of intp
         Sorted, unique orders.
     """
-    nm = _count(n_mesh_harmonics, "n_mesh_harmonics")
-    ns = _count(n_shaft_orders, "n_shaft_orders")
-    z = _count(teeth, "teeth", 2)
+    nm = count(n_mesh_harmonics, "n_mesh_harmonics")
+    ns = count(n_shaft_orders, "n_shaft_orders")
+    z = count(teeth, "teeth", 2)
     mesh = z * np.arange(1, nm + 1)
     parts = [np.array([0]), np.arange(1, ns + 1), mesh]
     if sidebands:
@@ -451,7 +430,7 @@ def removed_orders(
 
 def _remove_orders(tsa: ArrayLike, *orders: IntArray) -> list[FloatArray]:
     """``tsa`` without each set of ``orders``, all from one FFT."""
-    x = _as_signal(tsa, "tsa")
+    x = as_signal(tsa, "tsa")
     m = x.shape[-1]
     for o in orders:
         if o.size and o.max() > m // 2:

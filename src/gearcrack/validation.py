@@ -353,18 +353,23 @@ def study_results(
     stiffness: xr.Dataset,
     signals: xr.Dataset,
     indicators: xr.Dataset,
+    indicators_thesis_variant: xr.Dataset,
     settings: AnalysisSettings,
 ) -> dict[str, Any]:
-    """What the checks read: the datasets and the detection tables (ours, thesis variant)."""
+    """What the checks read: the stage outputs and their detection tables.
+
+    ``indicators_thesis_variant`` is :func:`gearcrack.analysis.thesis_variant_indicators`
+    (the ``indicators_thesis_variant.nc`` output of the indicators stage).
+    """
     thesis_variant = dataclasses.replace(settings, method1_variant="thesis")
-    variant_residuals = analysis.residual_signals(signals, thesis_variant)
-    variant = analysis.indicator_dataset(signals, variant_residuals, thesis_variant)
     return {
         "stiffness": stiffness,
         "signals": signals,
         "indicators": indicators,
         "detection": analysis.detection_table(indicators, settings),
-        "detection_thesis_variant": analysis.detection_table(variant, thesis_variant),
+        "detection_thesis_variant": analysis.detection_table(
+            indicators_thesis_variant, thesis_variant
+        ),
     }
 
 

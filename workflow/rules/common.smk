@@ -27,7 +27,13 @@ def all_targets():
         targets += [f"results/{study}/{stage}.nc" for stage in ("stiffness", "signals")]
         targets += [
             f"results/{study}/{name}"
-            for name in ("residuals.nc", "indicators.nc", "detection.csv", "detection.md")
+            for name in (
+                "residuals.nc",
+                "indicators.nc",
+                "indicators_thesis_variant.nc",
+                "detection.csv",
+                "detection.md",
+            )
         ]
         targets += [
             f"results/{study}/{name}"
@@ -118,16 +124,11 @@ def chunk_cracks(wildcards):
 # --- validation ----------------------------------------------------------------------------------
 def validation_inputs(wildcards):
     """The study's results and, when it is built too, the companion study's."""
-    inputs = {
-        stage: f"results/{wildcards.study}/{stage}.nc"
-        for stage in ("stiffness", "signals", "indicators")
-    }
+    stages = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
+    inputs = {stage: f"results/{wildcards.study}/{stage}.nc" for stage in stages}
     companion = companion_study(wildcards)
     if companion:
-        inputs |= {
-            f"companion_{stage}": f"results/{companion}/{stage}.nc"
-            for stage in ("stiffness", "signals", "indicators")
-        }
+        inputs |= {f"companion_{stage}": f"results/{companion}/{stage}.nc" for stage in stages}
     return inputs
 
 

@@ -1,5 +1,5 @@
 # Stage 4: residual signals, time- and frequency-domain indicators and the earliest-detection
-# table (thesis ch. 5).
+# table (thesis ch. 5); the indicators with the thesis's Method 1 variant for the validation.
 
 
 rule indicators:
@@ -8,6 +8,7 @@ rule indicators:
     output:
         residuals="results/{study}/residuals.nc",
         indicators="results/{study}/indicators.nc",
+        thesis_variant="results/{study}/indicators_thesis_variant.nc",
         detection_csv="results/{study}/detection.csv",
         detection_md="results/{study}/detection.md",
     log:

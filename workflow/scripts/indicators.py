@@ -1,5 +1,8 @@
 """Residual signals, indicators and earliest detection (thesis ch. 5) -> residuals.nc, ...
 
+Also the indicators with the thesis's Method 1 variant (indicators_thesis_variant.nc), which
+the validation table and Figure 5.4 set beside the study's.
+
 Run by Snakemake (rule ``indicators``); the analysis settings arrive through
 ``snakemake.params.settings`` (see :mod:`gearcrack.analysis`).
 """
@@ -21,11 +24,13 @@ provenance = stage.provenance()
 signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
 residuals = analysis.residual_signals(signals, settings)
 indicators = analysis.indicator_dataset(signals, residuals, settings)
+thesis_variant = analysis.thesis_variant_indicators(signals, residuals, settings)
 rows = analysis.detection_table(indicators, settings)
-residuals.attrs.update(provenance)
-indicators.attrs.update(provenance)
+for dataset in (residuals, indicators, thesis_variant):
+    dataset.attrs.update(provenance)
 io.write_netcdf(residuals, snakemake.output.residuals)
 io.write_netcdf(indicators, snakemake.output.indicators)
+io.write_netcdf(thesis_variant, snakemake.output.thesis_variant)
 analysis.write_detection_csv(rows, snakemake.output.detection_csv)
 analysis.write_detection_markdown(
     rows,

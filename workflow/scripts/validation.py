@@ -12,7 +12,7 @@ from gearcrack.settings import StageSettings
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 
-STAGES = ("stiffness", "signals", "indicators")
+STAGES = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
 
 
 def results(prefix, settings):

@@ -8,7 +8,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from gearcrack.noise_study import SIGNAL_NAMES
+from gearcrack.catalogue import SIGNAL_NAMES
 
 MARKERS = "osD^v<>pPX*hd"
 

@@ -8,7 +8,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from gearcrack.noise_study import SIGNAL_NAMES, nearest_snr
+from gearcrack.catalogue import SIGNAL_NAMES
+from gearcrack.noise_study import nearest_snr
 
 # The thesis's indicators on its three signals, the TSA residual, and its frequency-domain FGP.
 PANELS = (

@@ -7,7 +7,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from gearcrack.noise_study import SIGNAL_NAMES, nearest_snr
+from gearcrack.catalogue import SIGNAL_NAMES
+from gearcrack.noise_study import nearest_snr
 
 
 def _edges(levels: np.ndarray) -> np.ndarray:
