@@ -27,6 +27,7 @@ def datasets() -> dict:
         "signals": signals,
         "residuals": residuals,
         "indicators": an.indicator_dataset(signals, residuals, SETTINGS),
+        "indicators_thesis_variant": an.thesis_variant_indicators(signals, residuals, SETTINGS),
     }
 
 
@@ -58,7 +59,12 @@ def test_thesis_variant_settings_render(tmp_path):
     indicators = an.indicator_dataset(signals, residuals, settings)
     for name in ("fig_5_2", "fig_5_3", "fig_5_4"):
         module = importlib.import_module(f"gearcrack.plotting.{name}")
-        data = {"signals": signals, "residuals": residuals, "indicators": indicators}
+        data = {
+            "signals": signals,
+            "residuals": residuals,
+            "indicators": indicators,
+            "indicators_thesis_variant": an.thesis_variant_indicators(signals, residuals, settings),
+        }
         wanted = inspect.signature(module.make_figure).parameters
         fig = module.make_figure(**{key: data[key] for key in wanted})
         plt.close(fig)

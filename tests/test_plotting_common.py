@@ -30,8 +30,7 @@ RUNNER = """\
 import runpy, sys, types
 script, figure, output, log, *inputs = sys.argv[1:]
 named = dict(item.split("=", 1) for item in inputs)
-plotting = "src/gearcrack/plotting"
-named |= {"code": f"{plotting}/{figure}.py", "shared": f"{plotting}/_common.py"}
+named |= {"code": [f"src/gearcrack/plotting/{figure}.py", "src/gearcrack/io.py"]}
 snakemake = types.SimpleNamespace(
     input=named, output=[output], log=[log], params=types.SimpleNamespace(figure=figure)
 )

@@ -99,6 +99,28 @@ def test_editing_one_figure_reruns_that_figure_alone(workdir):
     assert run_snakemake(workdir, "-j2").returncode == 0
 
 
+@pytest.mark.parametrize(
+    ("module", "importers"),
+    [
+        # The indicator-trend helpers of Figure 5.1 serve Figures 5.3, 5.4, 5.6 and 5.7.
+        ("fig_5_1", {"fig_5_1", "fig_5_3", "fig_5_4", "fig_5_6", "fig_5_7"}),
+        # The chapter-4 helpers: imported by every figure of chapter 4, by no other.
+        ("_common", {f"fig_4_{i}" for i in range(3, 11)}),
+    ],
+)
+def test_editing_shared_figure_code_reruns_its_importers_alone(workdir, module, importers):
+    path = workdir / f"src/gearcrack/plotting/{module}.py"
+    original = path.read_text()
+    path.write_text(original + "# edited\n")
+    try:
+        result = run_snakemake(workdir, "-n")
+    finally:
+        path.write_text(original)
+    figures = set(re.findall(r"Figure (fig_\w+) of study (\w+)", result.stdout))
+    assert figures == {(fig, study) for fig in importers for study in (STUDY, "thesis_ode15s")}
+    assert _planned_jobs(result) == {"figure": 2 * len(importers), "report": 2, "all": 1}
+
+
 def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):
     cfg = config.load_yaml(workdir / "config/config.yaml")
     cfg = copy.deepcopy(cfg)

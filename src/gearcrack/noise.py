@@ -27,7 +27,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from gearcrack._checks import count, positive
 
-__all__ = ["NoiseModel", "Stream", "add_noise", "noise_rng", "noise_std", "spawn_key"]
+__all__ = [
+    "NoiseModel",
+    "Stream",
+    "add_noise",
+    "nearest_snr",
+    "noise_rng",
+    "noise_std",
+    "spawn_key",
+]
 
 FloatArray = NDArray[np.float64]
 NoiseModel = Literal["white", "bandlimited"]
@@ -223,3 +231,19 @@ def add_noise(
     spectrum[..., ~keep] = 0.0
     noise = np.fft.irfft(spectrum, n=n, axis=-1) * math.sqrt(n / kept)
     return x + sigma * noise
+
+
+def nearest_snr(snrs: ArrayLike, target: float) -> float:
+    """The entry of ``snrs`` [dB] nearest ``target``; ``inf`` (no noise) matches only ``inf``.
+
+    How the single-SNR results (the noisy TSA example, the figures at ``figure_snr_db``) pick
+    their SNR among a study's.
+    """
+    values = np.asarray(snrs, dtype=np.float64)
+    if math.isinf(target):
+        hits = np.flatnonzero(values == target)
+        return float(values[hits[0]] if hits.size else values.max())
+    distance = np.where(np.isinf(values), np.inf, np.abs(values - target))
+    if np.all(np.isinf(distance)):
+        return float(values[0])
+    return float(values[int(np.argmin(distance))])

@@ -88,7 +88,6 @@ from gearcrack.settings import AnalysisSettings, NoiseSettings, RecordSettings
 
 __all__ = [
     "indicator_directions",
-    "nearest_snr",
     "noise_dataset",
     "noise_detection_table",
     "rising_indicators",
@@ -155,24 +154,6 @@ def settings_problems(settings: NoiseSettings, record: RecordSettings) -> list[s
                 "noise.false_alarm"
             )
     return problems
-
-
-def nearest_snr(dataset: xr.Dataset, snr_db: float | None = None) -> float:
-    """The SNR of ``dataset`` nearest ``snr_db`` (default: its ``figure_snr_db`` attribute)."""
-    target = float(dataset.attrs.get("figure_snr_db", 20.0) if snr_db is None else snr_db)
-    return _nearest(dataset["snr_db"].to_numpy(), target)
-
-
-def _nearest(snrs: np.ndarray, target: float) -> float:
-    """The entry of ``snrs`` nearest ``target``; ``inf`` matches only ``inf``."""
-    snrs = np.asarray(snrs, dtype=np.float64)
-    if math.isinf(target):
-        hits = np.flatnonzero(snrs == target)
-        return float(snrs[hits[0]] if hits.size else snrs.max())
-    distance = np.where(np.isinf(snrs), np.inf, np.abs(snrs - target))
-    if np.all(np.isinf(distance)):
-        return float(snrs[0])
-    return float(snrs[int(np.argmin(distance))])
 
 
 # --- helpers ---------------------------------------------------------------------------------
@@ -357,7 +338,7 @@ def _tsa_example(
     index = list(
         dict.fromkeys(an.level_nearest(levels, p) for p in settings.example_levels_percent)
     )
-    snr = _nearest(np.asarray(settings.snr_db, dtype=np.float64), settings.figure_snr_db)
+    snr = noise.nearest_snr(settings.snr_db, settings.figure_snr_db)
     noisy = np.stack(
         [
             cp.measured_records(

@@ -1,6 +1,8 @@
 # Configuration: validated once before any job runs; settings reach the jobs through one params
 # factory (study_settings); the studies' targets and job chunks.
+import ast
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 from gearcrack import config as gc
@@ -161,7 +163,7 @@ FIGURE_DATA = {
     "fig_5_1": ["indicators"],
     "fig_5_2": ["signals", "residuals", "indicators"],
     "fig_5_3": ["indicators"],
-    "fig_5_4": ["indicators", "residuals"],
+    "fig_5_4": ["indicators", "indicators_thesis_variant"],
     "fig_5_5": ["signals", "residuals"],
     "fig_5_6": ["indicators"],
     "fig_5_7": ["indicators"],
@@ -185,6 +187,43 @@ wildcard_constraints:
 def figure_data(wildcards):
     """The NetCDF files a figure reads, by stage name."""
     return {stage: f"results/{wildcards.study}/{stage}.nc" for stage in FIGURE_DATA[wildcards.fig]}
+
+
+def module_sources(module):
+    """The source files of the gearcrack module ``module`` and of every gearcrack module it
+    imports, directly or through others (with the packages' __init__ files)."""
+    found, pending = {}, [module]
+    while pending:
+        name = pending.pop()
+        parts = name.split(".")
+        for depth in range(1, len(parts) + 1):  # importing a.b.c runs a and a.b first
+            package = Path("src", *parts[:depth], "__init__.py")
+            if package.is_file():
+                found.setdefault(".".join(parts[:depth]), package)
+        path = Path("src", *parts).with_suffix(".py")
+        if name in found or not path.is_file():
+            continue
+        found[name] = path
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                pending += [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                pending += [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+    return sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+
+
+# The code of each figure: its module and every module of ours it imports, so that editing code
+# reruns every figure it affects and no other.
+# The figure script saves through gearcrack.io.
+FIGURE_CODE = {
+    fig: sorted(set(module_sources(f"gearcrack.plotting.{fig}") + module_sources("gearcrack.io")))
+    for fig in FIGURE_DATA
+}
+
+
+def figure_code(wildcards):
+    """The source files a figure's code consists of (FIGURE_CODE)."""
+    return FIGURE_CODE[wildcards.fig]
 
 
 def all_figures(wildcards):

@@ -1,12 +1,12 @@
-# Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting,
-# listed as an input so that editing it reruns that figure alone.
+# Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting; it
+# and every module of ours it imports are inputs (FIGURE_CODE), so that editing code reruns the
+# figures it affects and no other.
 
 
 rule figure:
     input:
         unpack(figure_data),
-        code="src/gearcrack/plotting/{fig}.py",
-        shared="src/gearcrack/plotting/_common.py",
+        code=figure_code,
     output:
         report(
             "results/{study}/figures/{fig}.png",

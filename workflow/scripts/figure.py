@@ -32,7 +32,7 @@ with ExitStack() as files:
     datasets = {
         name: files.enter_context(xr.open_dataset(path, engine="netcdf4"))
         for name, path in snakemake.input.items()
-        if name not in ("code", "shared")
+        if name != "code"
     }
     io.save_figure(module.make_figure(**datasets), snakemake.output[0])
 gc.freeze()

@@ -11,20 +11,18 @@ import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from gearcrack.catalogue import INDICATORS
+
+# Colour and marker of each indicator; the legend label is the catalogue's display name.
 CHANGE_STYLE = {
-    "s_alpha": ("C0", "o", r"$S_\alpha$"),
-    "s_r": ("C1", "s", r"$S_r$"),
-    "kurtosis": ("C3", "^", "kurtosis"),
-    "rms": ("C2", "v", "RMS"),
+    "s_alpha": ("C0", "o"),
+    "s_r": ("C1", "s"),
+    "kurtosis": ("C3", "^"),
+    "rms": ("C2", "v"),
 }
 PERCENT_STYLE = {
-    "fgp": ("C4", "D", "FGP"),
-    "fgp1": ("C5", "x", "FGP1"),
-}
-SIGNAL_LABELS = {
-    "original": "original signal",
-    "residual_method1": "Method 1 residual",
-    "residual_method2": "Method 2 residual",
+    "fgp": ("C4", "D"),
+    "fgp1": ("C5", "x"),
 }
 
 
@@ -49,8 +47,9 @@ def change_panel(
     """Percent change from the reference record of the given indicators against crack level."""
     levels = indicators["crack_level"].to_numpy()
     for name in names:
-        color, marker, label = CHANGE_STYLE[name]
+        color, marker = CHANGE_STYLE[name]
         change = indicators["indicator_change"].sel(signal=signal, indicator=name).to_numpy()
+        label = INDICATORS[name].display_name
         ax.plot(levels, change, color=color, marker=marker, ms=3.5, label=label)
     ax.axhline(0, color="0.3", lw=0.8)
     mark_reference(ax, indicators, signal)
@@ -62,8 +61,9 @@ def fgp_panel(ax: Axes, indicators: xr.Dataset, signal: str) -> None:
     """FGP and FGP1 values (percent of points beyond r_bar + k sigma0) against crack level."""
     levels = indicators["crack_level"].to_numpy()
     k = indicators.attrs.get("threshold_sigma", 3)
-    for name, (color, marker, label) in PERCENT_STYLE.items():
+    for name, (color, marker) in PERCENT_STYLE.items():
         value = indicators["indicator_value"].sel(signal=signal, indicator=name).to_numpy()
+        label = INDICATORS[name].display_name
         ax.plot(levels, value, color=color, marker=marker, ms=3.5, label=label)
     mark_reference(ax, indicators, signal)
     ref = float(indicators["reference_level"].sel(signal=signal))

@@ -16,7 +16,8 @@ from gearcrack.analysis import level_nearest
 LEVEL_PERCENT = 50.0
 
 
-def _nearest_trend_level(dataset: xr.Dataset, percent: float) -> float:
+def nearest_trend_level(dataset: xr.Dataset, percent: float) -> float:
+    """The trend level of ``dataset`` nearest ``percent`` (every level without trend flags)."""
     levels = dataset["crack_level"].to_numpy()
     if "trend_level" in dataset.coords:
         levels = levels[dataset["trend_level"].to_numpy()]
@@ -25,7 +26,7 @@ def _nearest_trend_level(dataset: xr.Dataset, percent: float) -> float:
 
 def make_figure(signals: xr.Dataset, residuals: xr.Dataset, indicators: xr.Dataset) -> Figure:
     """Original signal, spectrum with removed components, residuals at the level nearest 50 %."""
-    level = _nearest_trend_level(residuals, LEVEL_PERCENT)
+    level = nearest_trend_level(residuals, LEVEL_PERCENT)
     name = residuals.attrs.get("signal_variable", "y1")
     t = signals["time"].to_numpy()
     x = signals[name].sel(crack_level=level).to_numpy()

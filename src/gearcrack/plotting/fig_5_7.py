@@ -4,7 +4,8 @@ import matplotlib.pyplot as plt
 import xarray as xr
 from matplotlib.figure import Figure
 
-from gearcrack.plotting.fig_5_1 import SIGNAL_LABELS, mark_reference, trend
+from gearcrack.catalogue import SIGNAL_NAMES
+from gearcrack.plotting.fig_5_1 import mark_reference, trend
 
 MAX_LEVEL = 59.5
 STYLE = {
@@ -21,7 +22,7 @@ def make_figure(indicators: xr.Dataset) -> Figure:
     variant = indicators.attrs.get("method1_variant", "two_sided").replace("_", "-")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 7.5), sharex=True, layout="constrained")
     for signal, (color, marker) in STYLE.items():
-        label = SIGNAL_LABELS[signal]
+        label = SIGNAL_NAMES[signal]
         if signal == "residual_method1":
             label += f" ({variant})"
         for ax, var in ((top, "indicator_value"), (bottom, "indicator_change")):

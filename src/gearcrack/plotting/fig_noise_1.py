@@ -8,7 +8,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from gearcrack.catalogue import SIGNAL_NAMES
+from gearcrack.catalogue import INDICATORS, SIGNAL_NAMES
 
 MARKERS = "osD^v<>pPX*hd"
 
@@ -102,7 +102,8 @@ def make_figure(noise: xr.Dataset) -> Figure:
     ]
     handles.append(Line2D([], [], ls="", marker="o", color="0.3", mfc="white", mew=1.3, ms=6))
     names = [
-        f"{name} (thesis: most sensitive)" if name == "frequency_fgp" else name
+        INDICATORS[name].display_name
+        + (" (thesis: most sensitive)" if name == "frequency_fgp" else "")
         for name in indicators
     ] + ["open marker: not detected"]
     legend_ax = flat[len(signals)] if len(flat) > len(signals) else None

@@ -8,8 +8,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from gearcrack.catalogue import SIGNAL_NAMES
-from gearcrack.noise_study import nearest_snr
+from gearcrack.catalogue import INDICATORS, SIGNAL_NAMES
+from gearcrack.noise import nearest_snr
 
 # The thesis's indicators on its three signals, the TSA residual, and its frequency-domain FGP.
 PANELS = (
@@ -25,7 +25,7 @@ NM = 1e9
 
 def make_figure(noise: xr.Dataset) -> Figure:
     """Median and 5-95 % band of six indicators against crack level, with the healthy band."""
-    snr = nearest_snr(noise)
+    snr = nearest_snr(noise["snr_db"], noise.attrs["figure_snr_db"])
     ds = noise.sel(snr_db=snr)
     keep = ds["trend_level"].to_numpy() & (
         ds["detection_candidate"].to_numpy() | (ds["crack_level"].to_numpy() == 0)
@@ -93,13 +93,14 @@ def make_figure(noise: xr.Dataset) -> Figure:
             verdict = f"detected from {first:.2f} %"
         else:
             verdict = "not detected"
-        ylabel = name if not unit_text else f"{name} [{unit_text}]"
+        display = INDICATORS[name].display_name
+        ylabel = display if not unit_text else f"{display} [{unit_text}]"
         if ax.get_yscale() == "log":
             ylabel += " (log scale)"
         ax.set_ylabel(ylabel)
         tails = "two-sided" if direction == "both" else "one-sided, up"
         ax.set_title(
-            f"{name}, {SIGNAL_NAMES.get(signal, signal)}\n{verdict} ({tails})",
+            f"{display}, {SIGNAL_NAMES.get(signal, signal)}\n{verdict} ({tails})",
             loc="left",
             fontsize=10,
         )

@@ -7,8 +7,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from gearcrack.catalogue import SIGNAL_NAMES
-from gearcrack.noise_study import nearest_snr
+from gearcrack.catalogue import INDICATORS, SIGNAL_NAMES
+from gearcrack.noise import nearest_snr
 
 
 def _edges(levels: np.ndarray) -> np.ndarray:
@@ -21,7 +21,7 @@ def _edges(levels: np.ndarray) -> np.ndarray:
 
 def make_figure(noise: xr.Dataset) -> Figure:
     """Direction-agnostic ROC area of each indicator at each cracked trend level, one SNR."""
-    snr = nearest_snr(noise)
+    snr = nearest_snr(noise["snr_db"], noise.attrs["figure_snr_db"])
     ds = noise.sel(snr_db=snr)
     cand = ds["detection_candidate"].to_numpy()
     levels = ds["crack_level"].to_numpy()[cand]
@@ -57,7 +57,8 @@ def make_figure(noise: xr.Dataset) -> Figure:
         for r, j in enumerate(js):
             if math.isfinite(first[i, j]):
                 ax.plot(first[i, j], r + 0.5, marker="<", color="white", mec="k", mew=0.6, ms=6)
-        ax.set_yticks(np.arange(len(js)) + 0.5, [indicators[j] for j in js], fontsize=8)
+        labels = [INDICATORS[indicators[j]].display_name for j in js]
+        ax.set_yticks(np.arange(len(js)) + 0.5, labels, fontsize=8)
         ax.set_ylim(len(js), 0)
         ax.grid(False)
         ax.set_title(SIGNAL_NAMES.get(signal, signal), loc="left", fontsize=10)
