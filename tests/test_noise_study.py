@@ -15,7 +15,7 @@ import pytest
 import xarray as xr
 
 from gearcrack import analysis as an
-from gearcrack import detection, io, settings, tsa
+from gearcrack import config, detection, io, settings, tsa
 from gearcrack import indicators as ind
 from gearcrack import noise_study as ns
 from gearcrack.campaign import NOISY_INDICATORS, NOISY_SIGNALS
@@ -67,7 +67,7 @@ def stiffness() -> xr.Dataset:
 def test_default_settings_are_consistent():
     cfg = settings.section("noise")
     assert cfg.realizations >= 2 / cfg.false_alarm - 1  # two-sided quantile bound
-    assert ns.settings_problems(cfg, RECORD) == []
+    assert config.noise_problems(cfg, RECORD) == []
     assert ns.indicator_directions(cfg)["frequency_fgp"] == "up"
     assert ns.indicator_directions(cfg)["kurtosis"] == "both"
 
@@ -98,19 +98,19 @@ def test_schema_rejects(bad, match):
     ],
 )
 def test_settings_problems(bad, match):
-    (problem,) = ns.settings_problems(settings.section("noise", bad), RECORD)
+    (problem,) = config.noise_problems(settings.section("noise", bad), RECORD)
     assert re.search(match, problem), problem
 
 
 def test_one_sided_thresholds_need_half_the_realizations():
     every = list(NOISY_INDICATORS)
     one_sided = {"false_alarm": 0.01, "rising_indicators": every}
-    assert not ns.settings_problems(settings.section("noise", one_sided), RECORD)
+    assert not config.noise_problems(settings.section("noise", one_sided), RECORD)
     fewer = settings.section("noise", one_sided | {"realizations": 98})
-    assert "needs >= 99" in ns.settings_problems(fewer, RECORD)[0]
+    assert "needs >= 99" in config.noise_problems(fewer, RECORD)[0]
     # The Gaussian threshold has no such bound.
     gaussian = settings.section("noise", {"realizations": 5, "threshold": "gaussian"})
-    assert not ns.settings_problems(gaussian, RECORD)
+    assert not config.noise_problems(gaussian, RECORD)
 
 
 # --- the dataset -----------------------------------------------------------------------------

@@ -7,15 +7,20 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
 
-def as_signal(x: ArrayLike, name: str) -> NDArray[np.float64]:
-    """``x`` as a float64 array with at least two samples on its last axis (real-valued)."""
+
+def as_signal(x: ArrayLike, name: str, min_samples: int = 2) -> NDArray[np.float64]:
+    """``x`` as a float64 array with ``min_samples`` or more on its last axis (real-valued)."""
     arr = np.asarray(x)
     if np.iscomplexobj(arr):
         raise ValueError(f"{name} must be real-valued, got dtype {arr.dtype}")
     arr = arr.astype(np.float64, copy=False)
-    if arr.ndim == 0 or arr.shape[-1] < 2:
-        raise ValueError(f"{name} must have >= 2 samples on its last axis, got shape {arr.shape}")
+    if arr.ndim == 0 or arr.shape[-1] < min_samples:
+        raise ValueError(
+            f"{name} must have >= {min_samples} samples on its last axis, got shape {arr.shape}"
+        )
     return arr
 
 

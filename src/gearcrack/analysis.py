@@ -102,6 +102,11 @@ INDICATORS = catalogue.time_domain()
 # by at least 0.1 um = 0.00128 % of the thesis's 7.81 mm full crack).
 _LEVEL_TOLERANCE = 5e-4
 _LEVEL = "crack_level"
+# The columns of detection.csv: the keys of a detection_table row.
+_CSV_FIELDS = (
+    "signal indicator criterion threshold_percent reference_level_percent detected "
+    "first_level_percent crack_id measure_at_first_level_percent"
+).split()
 
 
 # --- level sets and shared helpers --------------------------------------------------------------
@@ -429,19 +434,13 @@ def time_domain_indicators(
 
 
 def _indicator_coords(reference_level: np.ndarray, units: str) -> dict[str, Any]:
-    entries = [catalogue.INDICATORS[name] for name in INDICATORS]
     return {
         "signal": ("signal", list(SIGNALS), {"long_name": "analysed signal"}),
-        "indicator": ("indicator", list(INDICATORS), {"long_name": "condition indicator"}),
-        "indicator_units": (
-            "indicator",
-            [entry.units_of(units) for entry in entries],
-            {"long_name": "units of indicator_value per indicator"},
-        ),
-        "indicator_long_name": (
-            "indicator",
-            [entry.long_name for entry in entries],
-            {"long_name": "description of the indicator"},
+        **catalogue.indicator_coords(
+            INDICATORS,
+            units,
+            label="condition indicator",
+            units_label="units of indicator_value per indicator",
         ),
         "reference_level": (
             "signal",
@@ -629,12 +628,8 @@ def indicator_dataset(
 
     Parameters
     ----------
-    signals
-        The ``signals.nc`` stage.
-    residuals
-        :func:`residual_signals` of ``signals``.
-    settings
-        Analysis settings.
+    signals, residuals, settings
+        As :func:`time_domain_indicators`.
 
     Returns
     -------
@@ -765,48 +760,15 @@ def _criteria(indicators: xr.Dataset, settings: AnalysisSettings):
         yield "frequency_domain", "fgp", values - values[0], criterion, threshold, float(levels[0])
 
 
-_CSV_FIELDS = (
-    "signal",
-    "indicator",
-    "criterion",
-    "threshold_percent",
-    "reference_level_percent",
-    "detected",
-    "first_level_percent",
-    "crack_id",
-    "measure_at_first_level_percent",
-)
-
-
 def write_detection_csv(rows: Sequence[Mapping[str, Any]], path: str | Path) -> None:
-    """Write :func:`detection_table` rows as CSV (empty cells where not detected).
-
-    Parameters
-    ----------
-    rows
-        Rows of :func:`detection_table`.
-    path
-        Output file.
-    """
+    """Write :func:`detection_table` rows to ``path`` as CSV (empty cells where not detected)."""
     io.write_rows_csv(rows, path, _CSV_FIELDS)
 
 
 def write_detection_markdown(
     rows: Sequence[Mapping[str, Any]], path: str | Path, *, title: str | None = None
 ) -> None:
-    """Write :func:`detection_table` rows as a Markdown table grouped by signal.
-
-    Parameters
-    ----------
-    rows
-        Rows of :func:`detection_table`.
-    path
-        Output file.
-    title
-        Heading line; a default describing the table if None.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write :func:`detection_table` rows to ``path`` as Markdown (``title``: its heading)."""
     lines = [
         f"# {title or 'Earliest detection level of each indicator (cf. thesis Table 5.1)'}",
         "",
@@ -834,4 +796,4 @@ def write_detection_markdown(
                 at="" if at is None else f"{at:.3g}",
             )
         )
-    path.write_text("\n".join(lines) + "\n")
+    io.write_lines(lines, path)

@@ -134,6 +134,12 @@ class _Batch:
         top = self.differences[members, : MAX_ORDER + 1]
         self.differences[members, : MAX_ORDER + 1] = change @ top
 
+    def shrink_step(self, members, factor) -> None:
+        """Retry ``members`` with a step ``factor`` times shorter (scipy: h_abs, D, n_equal)."""
+        self.h_abs[members] *= factor
+        self.change_differences(members, factor)
+        self.equal_steps[members] = 0
+
 
 def solve_batched_bdf(
     a0: FloatArray,
@@ -235,13 +241,7 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
             s.h_abs < 10 * np.abs(np.nextafter(s.t, np.inf) - s.t)
         ):
             raise RuntimeError("BDF step size fell below 10 ulp of t")
-        t_new = s.t + s.h_abs
-        past = t_new > t_bound
-        if past.any():
-            s.change_differences(past, (t_bound - s.t[past]) / s.h_abs[past])
-            s.equal_steps[past] = 0
-            s.factored[past] = False
-            t_new[past] = t_bound
+        t_new = _clip_to_bound(s, t_bound)
         h = t_new - s.t
         s.h_abs = h
         order = s.order
@@ -263,43 +263,18 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
         # scipy refreshes the Jacobian once per step, then gives up on this step size.
         retry = ~converged & ~s.fresh_jac
         if retry.any():
-            s.jac[retry] = system[retry]
-            s.fresh_jac[retry] = True
-            tally["njev"][s.ids[retry]] += 1
-            tally["nlu"][s.ids[retry]] += 1
-            s.inverse[retry] = np.linalg.inv(identity - c[retry, None, None] * system[retry])
-            again = _newton(
-                system[retry],
-                forcing,
-                x_predict[retry],
-                c[retry],
-                psi[retry],
-                s.inverse[retry],
-                scale[retry],
-                newton_tol,
-            )
+            newton = (system, x_predict, c, psi, scale)
+            again = _refresh_jacobian(s, retry, *newton, forcing, newton_tol, tally)
             converged[retry], iterations[retry], d[retry] = again
-            tally["nfev"][s.ids[retry]] += iterations[retry]
 
         failed = ~converged
         if failed.any():
-            s.h_abs[failed] *= 0.5
-            s.change_differences(failed, np.full(int(failed.sum()), 0.5))
-            s.equal_steps[failed] = 0
+            s.shrink_step(failed, np.full(int(failed.sum()), 0.5))
             s.factored[failed] = False
 
-        safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + iterations)
-        x_new = x_predict + d
-        scale = atol + rtol * np.abs(x_new)
-        error_norm = _rms(_ERROR_CONST[order][:, None] * d / scale)
-        rejected = converged & (error_norm > 1)
-        if rejected.any():
-            factor = np.maximum(
-                MIN_FACTOR, safety[rejected] * error_norm[rejected] ** (-1 / (order[rejected] + 1))
-            )
-            s.h_abs[rejected] *= factor
-            s.change_differences(rejected, factor)
-            s.equal_steps[rejected] = 0
+        safety, scale, error_norm, rejected = _error_test(
+            s, converged, iterations, x_predict, d, rtol, atol
+        )
 
         accepted = converged & ~rejected
         if accepted.all():
@@ -314,6 +289,63 @@ def _integrate(s, output, matrices, forcing, t_eval, t_bound, rtol, atol, newton
         finished = s.t >= t_bound
         if finished.any():
             s.keep(~finished)
+
+
+def _refresh_jacobian(s, retry, system, x_predict, c, psi, scale, forcing, newton_tol, tally):
+    """Scipy's second chance: the members ``retry`` redo Newton with a fresh Jacobian."""
+    s.jac[retry] = system[retry]
+    s.fresh_jac[retry] = True
+    tally["njev"][s.ids[retry]] += 1
+    tally["nlu"][s.ids[retry]] += 1
+    identity = np.eye(forcing.size)
+    s.inverse[retry] = np.linalg.inv(identity - c[retry, None, None] * system[retry])
+    again = _newton(
+        system[retry],
+        forcing,
+        x_predict[retry],
+        c[retry],
+        psi[retry],
+        s.inverse[retry],
+        scale[retry],
+        newton_tol,
+    )
+    tally["nfev"][s.ids[retry]] += again[1]
+    return again
+
+
+def _error_test(s, converged, iterations, x_predict, d, rtol, atol):
+    """Scipy's error estimate of the converged steps; a rejected step is retried shorter.
+
+    Returns the step-size safety factor, the error scale, the error norm and the rejected
+    members.
+    """
+    order = s.order
+    safety = 0.9 * (2 * NEWTON_MAXITER + 1) / (2 * NEWTON_MAXITER + iterations)
+    scale = atol + rtol * np.abs(x_predict + d)
+    error_norm = _rms(_ERROR_CONST[order][:, None] * d / scale)
+    rejected = converged & (error_norm > 1)
+    if rejected.any():
+        factor = np.maximum(
+            MIN_FACTOR, safety[rejected] * error_norm[rejected] ** (-1 / (order[rejected] + 1))
+        )
+        s.shrink_step(rejected, factor)
+    return safety, scale, error_norm, rejected
+
+
+def _clip_to_bound(s, t_bound: float) -> np.ndarray:
+    """The members' next times ``t + h``; a step that would pass ``t_bound`` ends on it.
+
+    As scipy does: the step is shortened (its differences rescaled, the equal-step count and
+    the factorization reset).
+    """
+    t_new = s.t + s.h_abs
+    past = t_new > t_bound
+    if past.any():
+        s.change_differences(past, (t_bound - s.t[past]) / s.h_abs[past])
+        s.equal_steps[past] = 0
+        s.factored[past] = False
+        t_new[past] = t_bound
+    return t_new
 
 
 def _initial_step(rhs, t, x0, f0, t_bound, rtol, atol):

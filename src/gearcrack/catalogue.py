@@ -23,7 +23,6 @@ clean detection table compares a rise above the reference (``up``) or the size o
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -41,6 +40,8 @@ __all__ = [
     "Batch",
     "Indicator",
     "applicability",
+    "directions",
+    "indicator_coords",
     "indicator_values",
     "time_domain",
 ]
@@ -142,11 +143,6 @@ class Batch:
             self._moments["difference"] = ind.Moments(self._difference)
         return self._moments["difference"]
 
-    @functools.cached_property
-    def regular_moments(self) -> ind.Moments:
-        """Moments of the regular meshing signal of the ``original`` records."""
-        return ind.Moments(self.harmonics.regular(None, self.spectrum))
-
     def fgp_pair(self, kind: str) -> tuple[FloatArray, FloatArray]:
         """FGP and FGP1 of ``kind`` against its baseline spread."""
         if kind not in self._fgp:
@@ -181,15 +177,14 @@ class Indicator:
     """The signal kinds it applies to (NaN for the others)."""
     units: Literal["signal", "1", "percent"]
     """``signal``: the analysed signal's units (m for ``y1``)."""
-    long_name: str
-    """Description with the equation or reference it implements."""
-    display_name: str
-    """Name in figure legends (matplotlib mathtext)."""
     direction: Literal["up", "both"]
     """Detection direction (see the module docstring)."""
+    display_name: str
+    """Name in figure legends (matplotlib mathtext)."""
+    long_name: str
+    """Description with the equation or reference it implements."""
     domain: Literal["time", "frequency"]
-    """``frequency``: computed from a spectrum against a baseline of spectra, kept apart from
-    the time-domain indicators in ``indicators.nc`` (variable ``frequency_fgp``)."""
+    """``frequency``: computed from a spectrum against a baseline of spectra."""
 
     def units_of(self, signal_units: str) -> str:
         """The indicator's units for a signal in ``signal_units``."""
@@ -209,142 +204,66 @@ def _of_difference(function: Callable[[ind.Moments], FloatArray]) -> Formula:
     return lambda batch, kind: function(batch.difference_moments(kind))
 
 
+def _fgp(batch: Batch, kind: str) -> FloatArray:
+    return batch.fgp_pair(kind)[0]
+
+
+def _fgp1(batch: Batch, kind: str) -> FloatArray:
+    return batch.fgp_pair(kind)[1]
+
+
+def _frequency_fgp(batch: Batch, kind: str) -> FloatArray:
+    return batch.frequency_fgp()
+
+
+_ORIGINAL = ("original",)
+
+# fmt: off
+_ENTRIES = (
+    # name, formula, signals, units, detection direction, display name (legends),
+    #     long name (attributes, tables)
+    ("rms", _of_signal(ind.rms), _ALL, "signal", "both", "RMS",
+        "RMS about the mean (eqs 2.2, 5.1)"),
+    ("kurtosis", _of_signal(ind.kurtosis), _ALL, "1", "both", "kurtosis",
+        "kurtosis (eqs 2.4, 5.2)"),
+    ("s_r", _of_signal(ind.s_r), _ALL, "1", "both", r"$S_r$", "S_r (eq 5.3)"),
+    ("s_alpha", _of_signal(ind.s_alpha), _ALL, "1", "both", r"$S_\alpha$", "S_alpha (eq 5.4)"),
+    ("fgp", _fgp, _ALL, "percent", "up", "FGP", "fault growth parameter FGP (eq 2.5)"),
+    ("fgp1", _fgp1, _ALL, "percent", "up", "FGP1", "weighted fault growth parameter FGP1 (eq 2.6)"),
+    ("peak", _of_signal(ind.peak), _ALL, "signal", "both", "peak", "peak level (eq 2.1)"),
+    ("crest_factor", _of_signal(ind.crest_factor), _ALL, "1", "both", "crest factor",
+        "crest factor of the centred signal (eq 2.3)"),
+    ("fm4", _of_difference(ind.fm4), _DIFFERENCES, "1", "both", "FM4",
+        "FM4 of the difference signal (eq 2.12)"),
+    ("na4", _of_signal(ind.na4), _RESIDUALS, "1", "both", "NA4",
+        "NA4 of the residual (Zakrajsek 1993)"),
+    ("m6a", _of_difference(ind.m6a), _DIFFERENCES, "1", "both", "M6A",
+        "M6A of the difference signal (Zakrajsek 1993)"),
+    ("m8a", _of_difference(ind.m8a), _DIFFERENCES, "1", "both", "M8A",
+        "M8A of the difference signal (Zakrajsek 1993)"),
+    ("frequency_fgp", _frequency_fgp, _ORIGINAL, "percent", "up", "frequency-domain FGP",
+        "frequency-domain FGP of the original signal (section 5.3)"),
+)
+# fmt: on
+# The frequency-domain FGP compares a spectrum with a baseline of spectra: indicators.nc keeps
+# it apart from the time-domain indicators (variable frequency_fgp).
+_FREQUENCY_DOMAIN = ("frequency_fgp",)
+
 INDICATORS: dict[str, Indicator] = {
-    entry.name: entry
-    for entry in (
-        Indicator(
-            name="rms",
-            formula=_of_signal(ind.rms),
-            signals=_ALL,
-            units="signal",
-            long_name="RMS about the mean (eqs 2.2, 5.1)",
-            display_name="RMS",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="kurtosis",
-            formula=_of_signal(ind.kurtosis),
-            signals=_ALL,
-            units="1",
-            long_name="kurtosis (eqs 2.4, 5.2)",
-            display_name="kurtosis",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="s_r",
-            formula=_of_signal(ind.s_r),
-            signals=_ALL,
-            units="1",
-            long_name="S_r (eq 5.3)",
-            display_name=r"$S_r$",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="s_alpha",
-            formula=_of_signal(ind.s_alpha),
-            signals=_ALL,
-            units="1",
-            long_name="S_alpha (eq 5.4)",
-            display_name=r"$S_\alpha$",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="fgp",
-            formula=lambda batch, kind: batch.fgp_pair(kind)[0],
-            signals=_ALL,
-            units="percent",
-            long_name="fault growth parameter FGP (eq 2.5)",
-            display_name="FGP",
-            direction="up",
-            domain="time",
-        ),
-        Indicator(
-            name="fgp1",
-            formula=lambda batch, kind: batch.fgp_pair(kind)[1],
-            signals=_ALL,
-            units="percent",
-            long_name="weighted fault growth parameter FGP1 (eq 2.6)",
-            display_name="FGP1",
-            direction="up",
-            domain="time",
-        ),
-        Indicator(
-            name="peak",
-            formula=_of_signal(ind.peak),
-            signals=_ALL,
-            units="signal",
-            long_name="peak level (eq 2.1)",
-            display_name="peak",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="crest_factor",
-            formula=_of_signal(ind.crest_factor),
-            signals=_ALL,
-            units="1",
-            long_name="crest factor of the centred signal (eq 2.3)",
-            display_name="crest factor",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="fm4",
-            formula=_of_difference(ind.fm4),
-            signals=_DIFFERENCES,
-            units="1",
-            long_name="FM4 of the difference signal (eq 2.12)",
-            display_name="FM4",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="na4",
-            formula=_of_signal(ind.na4),
-            signals=_RESIDUALS,
-            units="1",
-            long_name="NA4 of the residual (Zakrajsek 1993)",
-            display_name="NA4",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="m6a",
-            formula=_of_difference(ind.m6a),
-            signals=_DIFFERENCES,
-            units="1",
-            long_name="M6A of the difference signal (Zakrajsek 1993)",
-            display_name="M6A",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="m8a",
-            formula=_of_difference(ind.m8a),
-            signals=_DIFFERENCES,
-            units="1",
-            long_name="M8A of the difference signal (Zakrajsek 1993)",
-            display_name="M8A",
-            direction="both",
-            domain="time",
-        ),
-        Indicator(
-            name="frequency_fgp",
-            formula=lambda batch, kind: batch.frequency_fgp(),
-            signals=("original",),
-            units="percent",
-            long_name="frequency-domain FGP of the original signal (section 5.3)",
-            display_name="frequency-domain FGP",
-            direction="up",
-            domain="frequency",
-        ),
-    )
+    name: Indicator(name, *rest, domain="frequency" if name in _FREQUENCY_DOMAIN else "time")
+    for name, *rest in _ENTRIES
 }
 """The indicators, in the order of the results' ``indicator`` dimension."""
+
+
+def directions(rising: Sequence[str] | None) -> dict[str, str]:
+    """Detection direction of every indicator: ``"up"`` for the ``rising`` ones, else ``"both"``.
+
+    ``rising`` None: the catalogue's own directions (the noise settings' default).
+    """
+    if rising is None:
+        return {name: entry.direction for name, entry in INDICATORS.items()}
+    return {name: ("up" if name in rising else "both") for name in INDICATORS}
 
 
 def time_domain() -> tuple[str, ...]:
@@ -361,6 +280,29 @@ def applicability(signals: Sequence[str], indicators: Sequence[str]) -> str:
             groups.setdefault(rows, []).append(name)
     parts = [f"{', '.join(names)}: {', '.join(rows)} only" for rows, names in groups.items()]
     return "; ".join([*parts, "NaN elsewhere"])
+
+
+def indicator_coords(
+    names: Sequence[str], signal_units: str, *, label: str, units_label: str
+) -> dict[str, tuple]:
+    """The ``indicator`` coordinate of ``names`` with their units and long names.
+
+    ``label`` and ``units_label`` are the coordinates' own ``long_name`` attributes.
+    """
+    entries = [INDICATORS[name] for name in names]
+    return {
+        "indicator": ("indicator", list(names), {"long_name": label}),
+        "indicator_units": (
+            "indicator",
+            [entry.units_of(signal_units) for entry in entries],
+            {"long_name": units_label},
+        ),
+        "indicator_long_name": (
+            "indicator",
+            [entry.long_name for entry in entries],
+            {"long_name": "description of the indicator"},
+        ),
+    }
 
 
 def indicator_values(batch: Batch, signals: Sequence[str], indicators: Sequence[str]) -> FloatArray:

@@ -19,11 +19,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from gearcrack import catalogue
 from gearcrack.geometry import GearPair, module_from_diametral_pitch
 from gearcrack.settings import (
     ConfigError,
     CrackSettings,
     DynamicsSettings,
+    NoiseSettings,
     RecordSettings,
     StageSettings,
     StudySettings,
@@ -46,6 +48,7 @@ __all__ = [
     "load_study",
     "load_workflow",
     "load_yaml",
+    "noise_problems",
     "study_settings",
 ]
 
@@ -403,10 +406,46 @@ def _fourier_problems(study: Study) -> tuple[list[str], list[str]]:
 
 def _noise_problems(study: Study) -> tuple[list[str], list[str]]:
     """Noise settings whose combination the schema cannot check."""
-    from gearcrack import noise_study  # noqa: PLC0415 (keeps the Snakefile light)
-
-    found = noise_study.settings_problems(study.settings.noise, study.settings.record)
+    found = noise_problems(study.settings.noise, study.settings.record)
     return [f"noise.{problem}" for problem in found], []
+
+
+def noise_problems(settings: NoiseSettings, record: RecordSettings) -> list[str]:
+    """What the schema cannot check of the noise settings: ``key: reason`` messages.
+
+    A NaN or ``-inf`` SNR, a band that does not fit the model or the record's Nyquist
+    frequency, an unknown rising indicator, and too few realizations for an empirical-quantile
+    threshold at the false-alarm rate (``1 / alpha - 1``, ``2 / alpha - 1`` two-sided).
+    """
+    problems = []
+    if any(math.isnan(s) or s == -math.inf for s in settings.snr_db):
+        problems.append(f"snr_db: {list(settings.snr_db)}: SNRs are numbers or .inf (no noise)")
+    if settings.noise_model == "bandlimited":
+        lo, hi = settings.band_hz or (math.nan, math.nan)
+        if not 0 <= lo < hi <= record.sample_rate_hz / 2:
+            problems.append(
+                f"band_hz: {settings.band_hz} must be [f_lo, f_hi] with 0 <= f_lo < f_hi <= "
+                f"fs/2 = {record.sample_rate_hz / 2:g} Hz for noise_model: bandlimited"
+            )
+    elif settings.band_hz is not None:
+        problems.append("band_hz: only used with noise_model: bandlimited")
+    unknown = sorted(set(settings.rising_indicators or ()) - set(catalogue.INDICATORS))
+    if unknown:
+        known = ", ".join(catalogue.INDICATORS)
+        problems.append(f"rising_indicators: unknown indicators {unknown} (known: {known})")
+    if settings.threshold == "quantile":
+        alpha = settings.false_alarm
+        both = "both" in catalogue.directions(settings.rising_indicators).values()
+        tail = alpha / 2 if both else alpha
+        n_min = math.ceil((1 - tail) / tail - 1e-9)
+        if settings.realizations < n_min:
+            problems.append(
+                f"realizations: false_alarm = {alpha:g} with a "
+                f"{'two-sided' if both else 'one-sided'} quantile threshold needs >= {n_min} "
+                f"realizations, got {settings.realizations}: raise noise.realizations or "
+                "noise.false_alarm"
+            )
+    return problems
 
 
 def _torque_warnings(study: Study) -> list[str]:
@@ -446,29 +485,28 @@ def _stability_problems(study: Study) -> list[str]:
     ]
 
 
+# Unit suffixes of the gearbox file's keys; without its unit a key names the model's field.
+_UNITS = ("_n_m_s_per_rad", "_n_m_per_rad", "_n_s_per_m", "_n_per_m", "_kg_m2", "_kg")
+
+
+def _without_unit(key: str) -> str:
+    return next(key.removesuffix(unit) for unit in _UNITS if key.endswith(unit))
+
+
 def gearbox_model(gearbox: Mapping[str, Any], pair: GearPair, dynamics: DynamicsSettings):
-    """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings."""
+    """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings.
+
+    The masses (:func:`resolve_masses`) and supports map to the model's fields of the same
+    names without their units (``pinion_mass_kg`` -> ``pinion_mass``).
+    """
     from gearcrack.dynamics import GearboxModel  # noqa: PLC0415 (keeps the Snakefile light)
 
-    masses, supports = resolve_masses(gearbox, pair), gearbox["supports"]
+    parts = {**resolve_masses(gearbox, pair), **gearbox["supports"]}
     operation = gearbox["operation"]
     return GearboxModel(
-        pinion_mass=masses["pinion_mass_kg"],
-        gear_mass=masses["gear_mass_kg"],
-        pinion_inertia=masses["pinion_inertia_kg_m2"],
-        gear_inertia=masses["gear_inertia_kg_m2"],
-        motor_inertia=masses["motor_inertia_kg_m2"],
-        load_inertia=masses["load_inertia_kg_m2"],
+        **{_without_unit(key): value for key, value in parts.items()},
         base_radius_pinion=pair.base_radius_pinion,
         base_radius_gear=pair.base_radius_gear,
-        input_bearing_stiffness=supports["input_bearing_stiffness_n_per_m"],
-        output_bearing_stiffness=supports["output_bearing_stiffness_n_per_m"],
-        input_bearing_damping=supports["input_bearing_damping_n_s_per_m"],
-        output_bearing_damping=supports["output_bearing_damping_n_s_per_m"],
-        input_coupling_stiffness=supports["input_coupling_stiffness_n_m_per_rad"],
-        output_coupling_stiffness=supports["output_coupling_stiffness_n_m_per_rad"],
-        input_coupling_damping=supports["input_coupling_damping_n_m_s_per_rad"],
-        output_coupling_damping=supports["output_coupling_damping_n_m_s_per_rad"],
         mesh_damping_factor=gearbox["mesh"]["damping_factor_s"],
         motor_torque=operation["motor_torque_n_m"],
         load_torque=operation["load_torque_n_m"],

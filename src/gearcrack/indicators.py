@@ -21,8 +21,6 @@ Which indicator needs what:
   *difference signal* (:func:`gearcrack.residuals.difference_signal`);
 * :func:`na4` takes the whole sequence of residual records ordered by fault level, because its
   denominator averages the variance over the records so far;
-* :func:`fm0` needs the amplitudes of the mesh harmonics and :func:`energy_ratio` the regular
-  meshing signal (:class:`gearcrack.residuals.Harmonics`);
 * :func:`spectral_kurtosis` and :func:`baseline_statistics` reduce *across datasets*, and
   :func:`frequency_domain_fgp` compares a spectrum with per-bin baseline statistics.
 
@@ -52,12 +50,10 @@ __all__ = [
     "baseline_statistics",
     "change_from_healthy",
     "crest_factor",
-    "energy_ratio",
     "fft_magnitude",
     "fgp",
     "fgp1",
     "fgp_pair",
-    "fm0",
     "fm4",
     "frequency_domain_fgp",
     "kurtosis",
@@ -223,10 +219,8 @@ def rms(x: ArrayLike | Moments, axis: int = -1, *, center: bool = True) -> Float
 
     Parameters
     ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    axis
-        Time axis to reduce.
+    x, axis
+        As :func:`peak`.
     center
         Subtract the mean first (default, thesis).
 
@@ -251,10 +245,8 @@ def crest_factor(x: ArrayLike | Moments, axis: int = -1, *, center: bool = True)
 
     Parameters
     ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    axis
-        Time axis to reduce.
+    x, axis
+        As :func:`peak`.
     center
         Subtract the mean first.
 
@@ -273,19 +265,8 @@ def crest_factor(x: ArrayLike | Moments, axis: int = -1, *, center: bool = True)
 def kurtosis(x: ArrayLike | Moments, axis: int = -1) -> FloatArray:
     """Kurtosis, ``mean((x - mean)**4) / mean((x - mean)**2)**2`` (thesis eqs 2.4 and 5.2).
 
-    Not the excess kurtosis: 3 for Gaussian data, 1.5 for a sinusoid.
-
-    Parameters
-    ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        Kurtosis over the remaining axes; NaN for a constant record.
+    Not the excess kurtosis: 3 for Gaussian data, 1.5 for a sinusoid.  The arguments are those
+    of :func:`peak`; the result over the remaining axes, NaN for a constant record.
     """
     return _moments(x, axis).standardized(4)
 
@@ -295,18 +276,8 @@ def s_r(x: ArrayLike | Moments, axis: int = -1) -> FloatArray:
 
     ``S_r = mean([(x - mean)**2]**(3/2)) / [mean((x - mean)**2)]**(3/2)
     = mean|x - mean|**3 / std**3`` (population std); ``2 sqrt(2/pi)`` ~ 1.596 for Gaussian data.
-
-    Parameters
-    ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        S_r over the remaining axes; NaN for a constant record.
+    The arguments are those of :func:`peak`; the result over the remaining axes, NaN for a
+    constant record.
     """
     m = _moments(x, axis)
     return _ratio(m.m_abs3, m.m2**1.5)
@@ -317,19 +288,9 @@ def s_alpha(x: ArrayLike | Moments, axis: int = -1) -> FloatArray:
 
     ``S_alpha = mean|x - mean|**3 / (mean|x - mean|)**3``; it shares the numerator of S_r but
     normalizes by the mean absolute deviation.  Gaussian data give exactly pi
-    (``E|Z|**3 / (E|Z|)**3 = 2 sqrt(2/pi) / (2/pi)**(3/2)``), a sinusoid pi**2 / 6.
-
-    Parameters
-    ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        S_alpha over the remaining axes; NaN for a constant record.
+    (``E|Z|**3 / (E|Z|)**3 = 2 sqrt(2/pi) / (2/pi)**(3/2)``), a sinusoid pi**2 / 6.  The
+    arguments are those of :func:`peak`; the result over the remaining axes, NaN for a constant
+    record.
     """
     m = _moments(x, axis)
     return _ratio(m.m_abs3, m.m_abs**3)
@@ -375,26 +336,8 @@ def fgp1(x: ArrayLike | Moments, sigma0: ArrayLike, axis: int = -1, *, k: float)
     ``r_i <= r_bar + k sigma0`` and ``w_i = floor((r_i - r_bar) / (k sigma0)) + 1`` beyond.
     Outliers weigh >= 2, so ``FGP1 >= FGP`` (equal only at 0 or 100 %).
 
-    Parameters
-    ----------
-    x
-        Current signal(s) r, or their :class:`Moments`.
-    sigma0
-        Baseline standard deviation, > 0, broadcastable to the output shape.
-    axis
-        Time axis to reduce.
-    k
-        Threshold in baseline standard deviations (3 in the thesis).
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        Weighted percentage of points beyond the threshold.
-
-    Raises
-    ------
-    ValueError
-        If ``sigma0`` is not positive and finite.
+    The arguments and errors are those of :func:`fgp`; the result is the weighted percentage
+    of points beyond the threshold.
     """
     return fgp_pair(x, _positive_array(sigma0, "sigma0"), axis, k=k)[1]
 
@@ -482,18 +425,8 @@ def m6a(difference: ArrayLike | Moments, axis: int = -1) -> FloatArray:
     """M6A, the normalized sixth moment of the difference signal (Zakrajsek 1993).
 
     ``M6A = N**2 sum (d - d_bar)**6 / [sum (d - d_bar)**2]**3``; 15 for Gaussian d.
-
-    Parameters
-    ----------
-    difference
-        Difference signal(s) d, or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        M6A over the remaining axes; NaN for a constant record.
+    The arguments are those of :func:`fm4`; the result over the remaining axes, NaN for a
+    constant record.
     """
     return _moments(difference, axis).standardized(6)
 
@@ -502,18 +435,8 @@ def m8a(difference: ArrayLike | Moments, axis: int = -1) -> FloatArray:
     """M8A, the normalized eighth moment of the difference signal (Zakrajsek 1993).
 
     ``M8A = N**3 sum (d - d_bar)**8 / [sum (d - d_bar)**2]**4``; 105 for Gaussian d.
-
-    Parameters
-    ----------
-    difference
-        Difference signal(s) d, or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        M8A over the remaining axes; NaN for a constant record.
+    The arguments are those of :func:`fm4`; the result over the remaining axes, NaN for a
+    constant record.
     """
     return _moments(difference, axis).standardized(8)
 
@@ -557,59 +480,6 @@ def na4(residuals: ArrayLike | Moments, axis: int = -1, run_axis: int = -2) -> F
     )
     running_var = np.cumsum(m.m2, axis=out_run_axis) / runs
     return _ratio(m.central(4), running_var**2)
-
-
-def fm0(x: ArrayLike | Moments, mesh_amplitudes: ArrayLike, axis: int = -1) -> FloatArray:
-    """FM0, the peak-to-peak level over the summed mesh-harmonic amplitudes (Stewart 1977).
-
-    ``FM0 = PP / sum_r P_r`` with ``PP = max x - min x`` and ``P_r`` the amplitude of the r-th
-    mesh harmonic ``r f_m`` (Zakrajsek et al. 1993; Lebold et al. 2000): a coarse indicator
-    of major faults, which raise the peak-to-peak level more than the meshing harmonics.  The
-    thesis does not use it.
-
-    Parameters
-    ----------
-    x
-        Signal(s), or their :class:`Moments`.
-    mesh_amplitudes
-        Amplitudes of the mesh harmonics [signal units] of each record, harmonics on the last
-        axis (:meth:`gearcrack.residuals.Harmonics.mesh_amplitudes`).
-    axis
-        Time axis of ``x`` to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        FM0 over the remaining axes; NaN where every harmonic amplitude is 0.
-    """
-    total = np.sum(np.asarray(mesh_amplitudes, dtype=np.float64), axis=-1)
-    return _ratio(_moments(x, axis).ptp, total)
-
-
-def energy_ratio(
-    difference: ArrayLike | Moments, regular: ArrayLike | Moments, axis: int = -1
-) -> FloatArray:
-    """Energy ratio ER, the RMS of the difference signal over the RMS of the regular signal.
-
-    ``ER = RMS(d) / RMS(y)`` (Swansson 1980; Lebold et al. 2000), with ``d`` the difference
-    signal (:func:`gearcrack.residuals.difference_signal`) and ``y`` the regular meshing signal,
-    the mesh harmonics alone (:meth:`gearcrack.residuals.Harmonics.regular`): meant for heavy,
-    distributed damage, which moves energy out of the meshing harmonics.  RMS about the mean,
-    as :func:`rms`.  The thesis does not use it.
-
-    Parameters
-    ----------
-    difference, regular
-        Difference and regular signal(s) of the same records, or their :class:`Moments`.
-    axis
-        Time axis to reduce.
-
-    Returns
-    -------
-    numpy.ndarray of float64
-        ER over the remaining axes; NaN where the regular signal is 0.
-    """
-    return _ratio(rms(difference, axis), rms(regular, axis))
 
 
 # --- comparison with the healthy state -------------------------------------------------------

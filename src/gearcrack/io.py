@@ -99,6 +99,13 @@ def write_rows_csv(
             writer.writerow({key: _csv_cell(row[key]) for key in fields})
 
 
+def write_lines(lines: Sequence[str], path: str | Path) -> None:
+    """Write text lines (a Markdown table, say) to ``path``, each ended by a newline."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(lines) + "\n")
+
+
 def _csv_cell(value: Any) -> Any:
     if value is None:
         return ""

@@ -25,7 +25,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from gearcrack._checks import count, positive
+from gearcrack._checks import as_signal, count, positive
 
 __all__ = [
     "NoiseModel",
@@ -186,40 +186,46 @@ def add_noise(
     ValueError
         For a bad argument, e.g. a band outside ``[0, fs/2]`` or one holding no FFT bin.
     """
-    x = np.asarray(signal)
-    if np.iscomplexobj(x):
-        raise ValueError(f"signal must be real-valued, got dtype {x.dtype}")
-    x = x.astype(np.float64, copy=False)
-    if x.ndim == 0 or x.shape[-1] < 1:
-        raise ValueError(f"signal must have a time axis, got shape {x.shape}")
+    x = as_signal(signal, "signal", min_samples=1)
     r = count(realizations, "realizations", 1)
     if not isinstance(rng, np.random.Generator):
         raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
     sigma = noise_std(reference_rms, snr_db)
+    band_filter = _band_filter(model, band, fs, x.shape[-1])
+    shape = (r, *x.shape)
+    if sigma == 0:
+        return np.broadcast_to(x, shape).copy()
+    white = rng.standard_normal(shape)
+    if band_filter is None:
+        return x + sigma * white
+    keep, gain = band_filter
+    spectrum = np.fft.rfft(white, axis=-1)
+    spectrum[..., ~keep] = 0.0
+    return x + sigma * (np.fft.irfft(spectrum, n=x.shape[-1], axis=-1) * gain)
+
+
+def _band_filter(
+    model: str, band: tuple[float, float] | None, fs: float | None, n: int
+) -> tuple[NDArray[np.bool_], float] | None:
+    """The FFT bins a band-limited noise keeps and the gain that restores its variance.
+
+    None for white noise.  Bins other than DC and (even n) Nyquist stand for two of the ``n``
+    two-sided bins; the gain is ``sqrt(n / kept)``.
+    """
     if model not in _MODELS:
         raise ValueError(f"model must be one of {_MODELS}, got {model!r}")
     if model == "white":
         if band is not None or fs is not None:
             raise ValueError("band and fs are only used with model='bandlimited'")
-    else:
-        if band is None or fs is None:
-            raise ValueError("model='bandlimited' needs band=(f_lo, f_hi) [Hz] and fs [Hz]")
-        rate = positive(fs, "fs")
-        lo, hi = (float(b) for b in band)
-        if not (0 <= lo < hi <= rate / 2):
-            raise ValueError(
-                f"band must satisfy 0 <= f_lo < f_hi <= fs/2 = {rate / 2:g}, got {band}"
-            )
-    shape = (r, *x.shape)
-    if sigma == 0:
-        return np.broadcast_to(x, shape).copy()
-    white = rng.standard_normal(shape)
-    if model == "white":
-        return x + sigma * white
-    n = x.shape[-1]
+        return None
+    if band is None or fs is None:
+        raise ValueError("model='bandlimited' needs band=(f_lo, f_hi) [Hz] and fs [Hz]")
+    rate = positive(fs, "fs")
+    lo, hi = (float(b) for b in band)
+    if not (0 <= lo < hi <= rate / 2):
+        raise ValueError(f"band must satisfy 0 <= f_lo < f_hi <= fs/2 = {rate / 2:g}, got {band}")
     freq = np.fft.rfftfreq(n, 1.0 / rate)
     keep = (freq >= lo) & (freq <= hi)
-    # Bins other than DC and (even n) Nyquist stand for two of the n two-sided bins.
     weight = np.full(freq.size, 2.0)
     weight[0] = 1.0
     if n % 2 == 0:
@@ -227,10 +233,7 @@ def add_noise(
     kept = float(weight[keep].sum())
     if kept == 0:
         raise ValueError(f"band {band} holds no FFT bin of an {n}-sample record at fs={rate:g}")
-    spectrum = np.fft.rfft(white, axis=-1)
-    spectrum[..., ~keep] = 0.0
-    noise = np.fft.irfft(spectrum, n=n, axis=-1) * math.sqrt(n / kept)
-    return x + sigma * noise
+    return keep, math.sqrt(n / kept)
 
 
 def nearest_snr(snrs: ArrayLike, target: float) -> float:

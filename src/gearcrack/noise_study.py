@@ -84,14 +84,13 @@ from gearcrack import analysis as an
 from gearcrack import campaign as cp
 from gearcrack import catalogue, detection, io, noise
 from gearcrack import tsa as tsa_mod
-from gearcrack.settings import AnalysisSettings, NoiseSettings, RecordSettings
+from gearcrack.settings import AnalysisSettings, NoiseSettings
 
 __all__ = [
     "indicator_directions",
     "noise_dataset",
     "noise_detection_table",
     "rising_indicators",
-    "settings_problems",
     "write_noise_detection_csv",
     "write_noise_detection_markdown",
 ]
@@ -99,6 +98,11 @@ __all__ = [
 NOISY_SIGNALS = cp.NOISY_SIGNALS
 NOISY_INDICATORS = cp.NOISY_INDICATORS
 _LEVEL = "crack_level"
+# The columns of noise_detection.csv: the keys of a noise_detection_table row.
+_CSV_FIELDS = (
+    "snr_db signal indicator direction false_alarm required_probability threshold_kind "
+    "detected first_level_percent crack_id"
+).split()
 
 
 # --- settings --------------------------------------------------------------------------------
@@ -107,53 +111,13 @@ def rising_indicators(settings: NoiseSettings) -> list[str]:
 
     ``rising_indicators: null`` (the default) takes the catalogue's direction of each.
     """
-    if settings.rising_indicators is None:
-        return [i for i in NOISY_INDICATORS if catalogue.INDICATORS[i].direction == "up"]
-    return [i for i in NOISY_INDICATORS if i in settings.rising_indicators]
+    directions = indicator_directions(settings)
+    return [name for name in NOISY_INDICATORS if directions[name] == "up"]
 
 
 def indicator_directions(settings: NoiseSettings) -> dict[str, str]:
-    """Detection direction of each indicator: ``"up"`` if rising, else ``"both"``."""
-    rising = set(rising_indicators(settings))
-    return {i: ("up" if i in rising else "both") for i in NOISY_INDICATORS}
-
-
-def settings_problems(settings: NoiseSettings, record: RecordSettings) -> list[str]:
-    """What the schema cannot check of the noise settings: ``key: reason`` messages.
-
-    A NaN or ``-inf`` SNR, a band that does not fit the model or the record's Nyquist
-    frequency, an unknown rising indicator, and too few realizations for an empirical-quantile
-    threshold at the false-alarm rate (``1 / alpha - 1``, ``2 / alpha - 1`` two-sided).
-    """
-    problems = []
-    if any(math.isnan(s) or s == -math.inf for s in settings.snr_db):
-        problems.append(f"snr_db: {list(settings.snr_db)}: SNRs are numbers or .inf (no noise)")
-    if settings.noise_model == "bandlimited":
-        lo, hi = settings.band_hz or (math.nan, math.nan)
-        if not 0 <= lo < hi <= record.sample_rate_hz / 2:
-            problems.append(
-                f"band_hz: {settings.band_hz} must be [f_lo, f_hi] with 0 <= f_lo < f_hi <= "
-                f"fs/2 = {record.sample_rate_hz / 2:g} Hz for noise_model: bandlimited"
-            )
-    elif settings.band_hz is not None:
-        problems.append("band_hz: only used with noise_model: bandlimited")
-    unknown = sorted(set(settings.rising_indicators or ()) - set(NOISY_INDICATORS))
-    if unknown:
-        known = ", ".join(NOISY_INDICATORS)
-        problems.append(f"rising_indicators: unknown indicators {unknown} (known: {known})")
-    if settings.threshold == "quantile":
-        alpha = settings.false_alarm
-        both = "both" in indicator_directions(settings).values()
-        tail = alpha / 2 if both else alpha
-        n_min = math.ceil((1 - tail) / tail - 1e-9)
-        if settings.realizations < n_min:
-            problems.append(
-                f"realizations: false_alarm = {alpha:g} with a "
-                f"{'two-sided' if both else 'one-sided'} quantile threshold needs >= {n_min} "
-                f"realizations, got {settings.realizations}: raise noise.realizations or "
-                "noise.false_alarm"
-            )
-    return problems
+    """Detection direction of each indicator (:func:`gearcrack.catalogue.directions`)."""
+    return catalogue.directions(settings.rising_indicators)
 
 
 # --- helpers ---------------------------------------------------------------------------------
@@ -229,9 +193,17 @@ def noise_dataset(
     stats = _detection(result.values, levels, candidates, settings)
     example = _tsa_example(x, levels, design, settings, result.reference_rms)
     units = signals[name].attrs.get("units", "m")
+    variables = {
+        **_value_variables(result, signals[name], design, settings),
+        **_detection_variables(stats, settings),
+        **_example_variables(example, signals[name]),
+    }
     out = xr.Dataset(
-        _variables(result, stats, example, signals[name], design, settings),
-        coords=_coords(signals, sets, candidates, example, settings, units),
+        variables,
+        coords={
+            **_label_coords(settings, units),
+            **_level_coords(signals, sets, candidates, example),
+        },
     )
     for var in out.data_vars.values():
         var.encoding.update(zlib=True, complevel=4)
@@ -377,18 +349,9 @@ def _threshold_text(settings: NoiseSettings) -> str:
     return "mean +- z std of the healthy realizations, z = Phi^-1(1 - tail)"
 
 
-def _coords(
-    signals: xr.Dataset,
-    sets: xr.Dataset,
-    candidates: np.ndarray,
-    example: Mapping[str, Any],
-    settings: NoiseSettings,
-    units: str,
-) -> dict[str, Any]:
+def _label_coords(settings: NoiseSettings, units: str) -> dict[str, Any]:
+    """The SNR, realization, signal and indicator coordinates (with the catalogue's names)."""
     directions = indicator_directions(settings)
-    entries = [catalogue.INDICATORS[i] for i in NOISY_INDICATORS]
-    ex_idx = example["index"]
-    levels = signals[_LEVEL].to_numpy().astype(np.float64)
     return {
         "snr_db": (
             "snr_db",
@@ -409,22 +372,27 @@ def _coords(
             [catalogue.SIGNAL_NAMES[s] for s in NOISY_SIGNALS],
             {"long_name": "description of the analysed signal"},
         ),
-        "indicator": ("indicator", list(NOISY_INDICATORS), {"long_name": "indicator"}),
-        "indicator_units": (
-            "indicator",
-            [entry.units_of(units) for entry in entries],
-            {"long_name": "units of indicator_value and thresholds per indicator"},
-        ),
-        "indicator_long_name": (
-            "indicator",
-            [entry.long_name for entry in entries],
-            {"long_name": "description of the indicator"},
+        **catalogue.indicator_coords(
+            NOISY_INDICATORS,
+            units,
+            label="indicator",
+            units_label="units of indicator_value and thresholds per indicator",
         ),
         "detection_direction": (
             "indicator",
             [directions[i] for i in NOISY_INDICATORS],
             {"long_name": "direction of the detection threshold (up: one-sided; both: two tails)"},
         ),
+    }
+
+
+def _level_coords(
+    signals: xr.Dataset, sets: xr.Dataset, candidates: np.ndarray, example: Mapping[str, Any]
+) -> dict[str, Any]:
+    """The crack-level coordinates and those of the TSA-residual example."""
+    ex_idx = example["index"]
+    levels = signals[_LEVEL].to_numpy().astype(np.float64)
+    return {
         **an.level_coords(signals),
         **sets.coords,
         "detection_candidate": (
@@ -452,28 +420,18 @@ def _coords(
     }
 
 
-def _variables(
-    result: cp.NoisyIndicators,
-    stats: Mapping[str, np.ndarray],
-    example: Mapping[str, Any],
-    signal: xr.DataArray,
-    design: cp.Campaign,
-    settings: NoiseSettings,
+def _value_variables(
+    result: cp.NoisyIndicators, signal: xr.DataArray, design: cp.Campaign, settings: NoiseSettings
 ) -> dict[str, Any]:
+    """indicator_value, sigma0 and noise_std."""
     units = signal.attrs.get("units", "m")
-    name, long_name = signal.name, signal.attrs.get("long_name", signal.name)
-    various = "various (see coordinate indicator_units)"
-    dims4 = ("snr_db", "signal", "indicator", _LEVEL)
-    dims3 = ("snr_db", "signal", "indicator")
-    example_dims = ("crack_level_example", "angle")
-    thresholds = _threshold_text(settings)
     m2_level = float(signal[_LEVEL][design.sigma0_index["residual_method2"]])
     return {
         "indicator_value": (
             ("snr_db", "realization", "signal", "indicator", _LEVEL),
             result.values,
             {
-                "units": various,
+                "units": "various (see coordinate indicator_units)",
                 "long_name": "condition indicator of noisy realizations",
                 "not_applicable": catalogue.applicability(NOISY_SIGNALS, NOISY_INDICATORS),
             },
@@ -491,8 +449,21 @@ def _variables(
         "noise_std": (
             ("snr_db",),
             np.array([noise.noise_std(result.reference_rms, s) for s in settings.snr_db]),
-            {"units": units, "long_name": f"standard deviation of the added noise on {name}"},
+            {
+                "units": units,
+                "long_name": f"standard deviation of the added noise on {signal.name}",
+            },
         ),
+    }
+
+
+def _detection_variables(stats: Mapping[str, np.ndarray], settings: NoiseSettings) -> dict:
+    """The healthy thresholds and the detection statistics of every level."""
+    various = "various (see coordinate indicator_units)"
+    dims4 = ("snr_db", "signal", "indicator", _LEVEL)
+    dims3 = ("snr_db", "signal", "indicator")
+    thresholds = _threshold_text(settings)
+    return {
         "threshold_lower": (
             dims3,
             stats["lower"],
@@ -547,6 +518,15 @@ def _variables(
                 f"probability stays >= {settings.required_probability:g} (NaN: not detected)",
             },
         ),
+    }
+
+
+def _example_variables(example: Mapping[str, Any], signal: xr.DataArray) -> dict[str, Any]:
+    """The TSA-residual example, noise-free and noisy."""
+    units = signal.attrs.get("units", "m")
+    long_name = signal.attrs.get("long_name", signal.name)
+    example_dims = ("crack_level_example", "angle")
+    return {
         "tsa_residual_example": (
             example_dims,
             example["clean"],
@@ -671,30 +651,8 @@ def noise_detection_table(ds: xr.Dataset) -> list[dict[str, Any]]:
     return rows
 
 
-_CSV_FIELDS = (
-    "snr_db",
-    "signal",
-    "indicator",
-    "direction",
-    "false_alarm",
-    "required_probability",
-    "threshold_kind",
-    "detected",
-    "first_level_percent",
-    "crack_id",
-)
-
-
 def write_noise_detection_csv(rows: Sequence[Mapping[str, Any]], path: str | Path) -> None:
-    """Write :func:`noise_detection_table` rows as CSV (empty cells where not detected).
-
-    Parameters
-    ----------
-    rows
-        Rows of :func:`noise_detection_table`.
-    path
-        Output file.
-    """
+    """Write :func:`noise_detection_table` rows to ``path`` as CSV (empty where not detected)."""
     io.write_rows_csv(rows, path, _CSV_FIELDS)
 
 
@@ -705,19 +663,7 @@ def _snr_text(snr: float) -> str:
 def write_noise_detection_markdown(
     rows: Sequence[Mapping[str, Any]], path: str | Path, *, title: str | None = None
 ) -> None:
-    """Write :func:`noise_detection_table` rows as a Markdown table, one column per SNR.
-
-    Parameters
-    ----------
-    rows
-        Rows of :func:`noise_detection_table`.
-    path
-        Output file.
-    title
-        Heading line; a default describing the table if None.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Write :func:`noise_detection_table` rows to ``path`` as Markdown, one column per SNR."""
     snrs = list(dict.fromkeys(row["snr_db"] for row in rows))
     pairs = list(dict.fromkeys((row["signal"], row["indicator"]) for row in rows))
     cell = {(row["snr_db"], row["signal"], row["indicator"]): row for row in rows}
@@ -765,4 +711,4 @@ def write_noise_detection_markdown(
             if r["first_level_percent"] == best
         )
         lines.append(f"- {_snr_text(snr)}: earliest {best:.2f} % by {who}.")
-    path.write_text("\n".join(lines) + "\n")
+    io.write_lines(lines, path)

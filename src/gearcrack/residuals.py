@@ -24,9 +24,9 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
-from gearcrack._checks import as_signal, count, positive
+from gearcrack._checks import FloatArray, IntArray, as_signal, count, positive
 
 __all__ = [
     "Harmonics",
@@ -36,8 +36,6 @@ __all__ = [
     "residual_method2",
 ]
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.intp]
 Variant = Literal["two_sided", "thesis"]
 
 _VARIANTS = ("two_sided", "thesis")
@@ -141,7 +139,7 @@ class Harmonics:
     For records of ``n`` samples at ``fs``: the mesh harmonics ``r f_m`` (``r = 1 ..
     n_mesh_harmonics``), their first-order sidebands ``r f_m +- f_1`` and the shaft harmonics
     ``l f_1`` (``l = 1 .. n_shaft_harmonics``), each at the bin nearest its frequency
-    (:func:`harmonic_bins`).  :meth:`method1`, :meth:`difference` and :meth:`regular` work from
+    (:func:`harmonic_bins`).  :meth:`method1` and :meth:`difference` work from
     one spectrum ``rfft(x)`` that the caller may pass in, so a record is transformed once for
     all of them (and for the frequency-domain indicators).
 
@@ -225,22 +223,6 @@ class Harmonics:
         """The difference signal of ``x`` (:func:`difference_signal`)."""
         return self._without(x, self.difference_bins, spectrum)
 
-    def regular(self, x: ArrayLike, spectrum: np.ndarray | None = None) -> FloatArray:
-        """The regular meshing signal of ``x``: its mesh harmonics alone (zero mean)."""
-        spectrum = self.spectrum(x) if spectrum is None else spectrum
-        kept = np.zeros_like(spectrum)
-        kept[..., self.mesh] = spectrum[..., self.mesh]
-        return np.fft.irfft(kept, n=self.n, axis=-1)
-
-    def mesh_amplitudes(self, spectrum: np.ndarray) -> FloatArray:
-        """Amplitudes of the mesh harmonics from ``spectrum = rfft(x)``, harmonics last.
-
-        ``2 |X_k| / n`` (``|X_k| / n`` at the Nyquist bin): a component ``A cos(2 pi f t)``
-        on bin k gives A.
-        """
-        scale = np.where(2 * self.mesh == self.n, 1.0, 2.0) / self.n
-        return np.abs(spectrum[..., self.mesh]) * scale
-
     def _without(self, x: ArrayLike, bins: np.ndarray, spectrum: np.ndarray | None) -> FloatArray:
         # rfft/irfft = zeroing bin k and its twin n - k, so the result is exactly real.
         kept = self.spectrum(x) if spectrum is None else spectrum.copy()
@@ -303,16 +285,8 @@ def residual_method1(
         For bad arguments or a removed harmonic above the Nyquist frequency.
     """
     x = as_signal(signal, "signal")
-    harmonics = Harmonics(
-        x.shape[-1],
-        fs,
-        mesh_frequency,
-        shaft_frequency,
-        n_mesh_harmonics,
-        n_shaft_harmonics,
-        remove_mean,
-    )
-    return harmonics.method1(x, variant)
+    orders = (n_mesh_harmonics, n_shaft_harmonics, remove_mean)
+    return Harmonics(x.shape[-1], fs, mesh_frequency, shaft_frequency, *orders).method1(x, variant)
 
 
 def difference_signal(
@@ -334,38 +308,20 @@ def difference_signal(
 
     Parameters
     ----------
-    signal
-        Real signal(s), time on the last axis, shape ``(..., n_time)``.
-    fs
-        Sample rate [Hz].
-    mesh_frequency, shaft_frequency
-        Mesh frequency fm and shaft frequency f1 [Hz]; f1 is also the sideband spacing.
-    n_mesh_harmonics, n_shaft_harmonics
-        Highest removed harmonic order of fm and of f1.
+    signal, fs, mesh_frequency, shaft_frequency, n_mesh_harmonics, n_shaft_harmonics
+        As :func:`residual_method1`; f1 is also the sideband spacing.
     remove_mean
         Also zero the DC bin (see :func:`residual_method1`).
 
     Returns
     -------
     numpy.ndarray of float64
-        Difference signal, same shape as ``signal``.
-
-    Raises
-    ------
-    ValueError
-        For bad arguments or a removed component above the Nyquist frequency.
+        Difference signal, same shape as ``signal``; a ValueError for bad arguments or a
+        removed component above the Nyquist frequency.
     """
     x = as_signal(signal, "signal")
-    harmonics = Harmonics(
-        x.shape[-1],
-        fs,
-        mesh_frequency,
-        shaft_frequency,
-        n_mesh_harmonics,
-        n_shaft_harmonics,
-        remove_mean,
-    )
-    return harmonics.difference(x)
+    orders = (n_mesh_harmonics, n_shaft_harmonics, remove_mean)
+    return Harmonics(x.shape[-1], fs, mesh_frequency, shaft_frequency, *orders).difference(x)
 
 
 def residual_method2(

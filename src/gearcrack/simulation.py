@@ -94,20 +94,19 @@ def fit_stiffness(
                 {"units": "1", "long_name": "alternating least squares sweeps"},
             ),
         },
-        coords={
-            "mesh_term": (
-                "mesh_term",
-                [f"a{i}" for i in range(r + 1)] + [f"b{i}" for i in range(1, r + 1)],
-            ),
-            "shaft_term": (
-                "shaft_term",
-                [f"c{i}" for i in range(1, settings.shaft_harmonics + 1)]
-                + [f"d{i}" for i in range(1, settings.shaft_harmonics + 1)],
-            ),
-        },
+        coords=_term_labels(r, settings.shaft_harmonics),
         attrs={"form_used": "eq 4.8" if healthy else "eq 4.9"},
     )
     return used, data
+
+
+def _term_labels(mesh_harmonics: int, shaft_harmonics: int) -> dict[str, tuple]:
+    """Coordinates naming the Fourier coefficients: a0, a_r, b_r and c_l, d_l."""
+    mesh, shaft = range(1, mesh_harmonics + 1), range(1, shaft_harmonics + 1)
+    return {
+        "mesh_term": ("mesh_term", ["a0"] + [f"a{i}" for i in mesh] + [f"b{i}" for i in mesh]),
+        "shaft_term": ("shaft_term", [f"c{i}" for i in shaft] + [f"d{i}" for i in shaft]),
+    }
 
 
 def simulate_level(
@@ -205,25 +204,15 @@ def simulate_levels(
 
 def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: DynamicsSettings):
     """One level's response by the periodic-state integrator or by scipy's BDF."""
+    common = {
+        "sample_rate": sample_rate,
+        "samples": samples,
+        "settling_time": dynamics.settling_time_s,
+    }
     if dynamics.method == "bdf":
-        return simulate_ivp(
-            system,
-            k_of_t,
-            sample_rate=sample_rate,
-            samples=samples,
-            settling_time=dynamics.settling_time_s,
-            rtol=dynamics.rtol,
-            atol=dynamics.atol,
-        )
-    return simulate(
-        system,
-        k_of_t,
-        sample_rate=sample_rate,
-        samples=samples,
-        steps_per_sample=dynamics.steps_per_sample,
-        method=dynamics.method,
-        settling_time=dynamics.settling_time_s,
-    )
+        return simulate_ivp(system, k_of_t, **common, rtol=dynamics.rtol, atol=dynamics.atol)
+    steps = dynamics.steps_per_sample
+    return simulate(system, k_of_t, **common, steps_per_sample=steps, method=dynamics.method)
 
 
 def _signals(model: GearboxModel, system, result, k_of_t, attrs: dict[str, Any]) -> xr.Dataset:

@@ -44,9 +44,9 @@ import math
 from typing import Literal, NamedTuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
-from gearcrack._checks import as_signal, count, positive
+from gearcrack._checks import FloatArray, IntArray, as_signal, count, positive
 
 __all__ = [
     "TimeSynchronousAverage",
@@ -61,8 +61,6 @@ __all__ = [
     "whole_revolution_record",
 ]
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.intp]
 Method = Literal["fourier", "cubic", "linear"]
 
 _METHODS = ("fourier", "cubic", "linear")
@@ -313,26 +311,9 @@ def time_synchronous_average(
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     if spectrum is not None:
-        if method != "fourier":
-            raise ValueError("spectrum is only used with method='fourier'")
-        spectrum = np.asarray(spectrum)
-        if spectrum.shape != (*x.shape[:-1], n // 2 + 1):
-            raise ValueError(
-                f"spectrum must be the rfft of signal, shape {(*x.shape[:-1], n // 2 + 1)}, got "
-                f"{spectrum.shape}"
-            )
+        spectrum = _check_spectrum(spectrum, method, x.shape)
     grid = theta[0] + 2 * np.pi * np.arange(m) / m
-    if method == "fourier":
-        available = _whole_revolutions_uniform(theta)
-    else:
-        span = (theta[-1] - theta[0]) / (2 * np.pi)
-        available = math.floor(span - (m - 1) / m + _GRID_SLACK) + 1
-        if available < 1:
-            raise ValueError(
-                f"the record spans {span:.4f} shaft revolutions, less than one whole "
-                f"revolution on a grid of {m} angles; time synchronous averaging needs at "
-                "least one"
-            )
+    available = _available_revolutions(theta, m, method)
     if revolutions is None:
         used = available
     else:
@@ -357,6 +338,33 @@ def time_synchronous_average(
             resampled = x[..., i] * (1 - w) + x[..., i + 1] * w
     average = resampled.reshape(*x.shape[:-1], used, m).mean(axis=-2)
     return TimeSynchronousAverage(np.asarray(average, dtype=np.float64), grid)
+
+
+def _check_spectrum(spectrum: ArrayLike, method: str, shape: tuple[int, ...]) -> np.ndarray:
+    """``spectrum`` as an array, checked to be the ``rfft`` of records of ``shape``."""
+    if method != "fourier":
+        raise ValueError("spectrum is only used with method='fourier'")
+    spectrum = np.asarray(spectrum)
+    expected = (*shape[:-1], shape[-1] // 2 + 1)
+    if spectrum.shape != expected:
+        raise ValueError(
+            f"spectrum must be the rfft of signal, shape {expected}, got {spectrum.shape}"
+        )
+    return spectrum
+
+
+def _available_revolutions(theta: FloatArray, m: int, method: str) -> int:
+    """Whole revolutions of the record on a grid of ``m`` angles (Fourier: exactly whole)."""
+    if method == "fourier":
+        return _whole_revolutions_uniform(theta)
+    span = (theta[-1] - theta[0]) / (2 * np.pi)
+    available = math.floor(span - (m - 1) / m + _GRID_SLACK) + 1
+    if available < 1:
+        raise ValueError(
+            f"the record spans {span:.4f} shaft revolutions, less than one whole "
+            f"revolution on a grid of {m} angles; time synchronous averaging needs at least one"
+        )
+    return available
 
 
 def synchronous_component(signal: ArrayLike, shaft_angle: ArrayLike) -> FloatArray:
@@ -496,24 +504,14 @@ def tsa_difference(
 
     Parameters
     ----------
-    tsa
-        Averaged revolution(s), angle on the last axis.
-    n_mesh_harmonics
-        Highest removed mesh harmonic ``k``.
-    n_shaft_orders
-        Highest removed shaft order.
-    teeth
-        Teeth of the gear on the averaged shaft.
+    tsa, n_mesh_harmonics, n_shaft_orders, teeth
+        As :func:`tsa_residual`.
 
     Returns
     -------
     numpy.ndarray of float64
-        Difference signal, same shape as ``tsa``, zero mean.
-
-    Raises
-    ------
-    ValueError
-        If a removed order exceeds the highest order ``M // 2`` of the revolution.
+        Difference signal, same shape as ``tsa``, zero mean (a ValueError as
+        :func:`tsa_residual`).
     """
     orders = removed_orders(n_mesh_harmonics, n_shaft_orders, teeth, sidebands=True)
     return _remove_orders(tsa, orders)[0]
@@ -524,26 +522,8 @@ def tsa_residual_and_difference(
 ) -> tuple[FloatArray, FloatArray]:
     """:func:`tsa_residual` and :func:`tsa_difference` of the same revolution(s), from one FFT.
 
-    Parameters
-    ----------
-    tsa
-        Averaged revolution(s), angle on the last axis.
-    n_mesh_harmonics
-        Highest removed mesh harmonic ``k``.
-    n_shaft_orders
-        Highest removed shaft order.
-    teeth
-        Teeth of the gear on the averaged shaft.
-
-    Returns
-    -------
-    residual, difference : numpy.ndarray of float64
-        Equal to ``tsa_residual(tsa, ...)`` and ``tsa_difference(tsa, ...)``.
-
-    Raises
-    ------
-    ValueError
-        If a removed order exceeds the highest order ``M // 2`` of the revolution.
+    The arguments and errors are those of :func:`tsa_residual`; the results equal
+    ``tsa_residual(tsa, ...)`` and ``tsa_difference(tsa, ...)``.
     """
     residual, difference = _remove_orders(
         tsa,

@@ -448,4 +448,4 @@ def write_markdown(rows: list[dict[str, Any]], path: str | Path, study: str) -> 
         "|" + "---|" * len(columns),
     ]
     lines += ["| " + " | ".join(_cell(row[c]) for c in columns) + " |" for row in rows]
-    Path(path).write_text("\n".join(lines) + "\n")
+    io.write_lines(lines, path)

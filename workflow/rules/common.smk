@@ -204,12 +204,24 @@ def module_sources(module):
         if name in found or not path.is_file():
             continue
         found[name] = path
+        pending += imported_modules(path)
+    return sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+
+
+IMPORTS = {}
+
+
+def imported_modules(path):
+    """The modules a source file imports anywhere in it (``from a import b``: a and a.b)."""
+    if path not in IMPORTS:
+        names = []
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Import):
-                pending += [alias.name for alias in node.names]
+                names += [alias.name for alias in node.names]
             elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
-                pending += [node.module] + [f"{node.module}.{a.name}" for a in node.names]
-    return sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+                names += [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+        IMPORTS[path] = names
+    return IMPORTS[path]
 
 
 # The code of each figure: its module and every module of ours it imports, so that editing code

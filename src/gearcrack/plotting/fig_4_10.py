@@ -62,10 +62,30 @@ def make_figure(signals: xr.Dataset) -> Figure:
         lw=1.5,
         label=rf"sideband grid $k f_m$ ± n$f_1$ ({f1:g} Hz)",
     )
+    top = 1.35 * amplitude[(frequency > lo + 1) & (frequency < hi - 1)].max()
+    _annotate_zoom(zoom, frequency, amplitude, healthy, fm, fs, top)
+    zoom.set_xticks(np.arange(lo, hi + 1, 5 * f1))
+    zoom.set(
+        xlabel="frequency [Hz]",
+        ylabel="amplitude of $y_1$ [nm]",
+        title=f"Zoom {ZOOM}$f_m$ – {ZOOM + 1}$f_m$ ({lo:g}–{hi:g} Hz): sidebands every "
+        f"$f_1$ = {f1:g} Hz (grid ticks at the bottom)",
+        xlim=(lo - f1, hi + f1),
+    )
+    zoom.set_ylim(0, top)
+    zoom.legend(loc="upper left", bbox_to_anchor=(0.02, 0.86))
+    fig.suptitle(
+        f"Spectrum of $y_1$ with a cracked tooth ({y1.shape[-1]}-point FFT, {frequency[1]:g} Hz "
+        "bins, single-sided amplitude)"
+    )
+    return fig
+
+
+def _annotate_zoom(zoom, frequency, amplitude, healthy, fm: float, fs: float, top: float) -> None:
+    """Name the aliases inside the zoomed band, and the mesh lines taller than the panel."""
+    lo, hi = ZOOM * fm, (ZOOM + 1) * fm
     # Harmonics above Nyquist fold into the band; name those that carry weight in the healthy
     # spectrum (> 2 % of its largest line) so they are not read as sidebands.
-    inside = (frequency > lo + 1) & (frequency < hi - 1)
-    top = 1.35 * amplitude[inside].max()
     for order, alias in alias_orders(fm, fs, (lo, hi)):
         b = int(round(alias / frequency[1]))
         if healthy[b] > 0.02 * healthy.max():
@@ -91,18 +111,3 @@ def make_figure(signals: xr.Dataset) -> Figure:
                 va="top",
                 fontsize=8,
             )
-    zoom.set_xticks(np.arange(lo, hi + 1, 5 * f1))
-    zoom.set(
-        xlabel="frequency [Hz]",
-        ylabel="amplitude of $y_1$ [nm]",
-        title=f"Zoom {ZOOM}$f_m$ – {ZOOM + 1}$f_m$ ({lo:g}–{hi:g} Hz): sidebands every "
-        f"$f_1$ = {f1:g} Hz (grid ticks at the bottom)",
-        xlim=(lo - f1, hi + f1),
-    )
-    zoom.set_ylim(0, top)
-    zoom.legend(loc="upper left", bbox_to_anchor=(0.02, 0.86))
-    fig.suptitle(
-        f"Spectrum of $y_1$ with a cracked tooth ({y1.shape[-1]}-point FFT, {frequency[1]:g} Hz "
-        "bins, single-sided amplitude)"
-    )
-    return fig

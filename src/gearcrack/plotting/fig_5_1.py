@@ -104,11 +104,9 @@ def indicator_figure(indicators: xr.Dataset, signal: str, title: str, *, split_r
     return fig
 
 
+TITLE = r"Figure 5.1: $S_\alpha$, $S_r$, kurtosis, RMS and FGP, FGP1 of the original signals"
+
+
 def make_figure(indicators: xr.Dataset) -> Figure:
     """Indicators of the original signals y1 against crack level (section 5.1)."""
-    return indicator_figure(
-        indicators,
-        "original",
-        r"Figure 5.1: $S_\alpha$, $S_r$, kurtosis, RMS and FGP, FGP1 of the original signals",
-        split_rms=False,
-    )
+    return indicator_figure(indicators, "original", TITLE, split_rms=False)

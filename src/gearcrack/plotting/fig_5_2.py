@@ -32,11 +32,6 @@ def make_figure(signals: xr.Dataset, residuals: xr.Dataset, indicators: xr.Datas
     x = signals[name].sel(crack_level=level).to_numpy()
     r1 = residuals["residual_method1"].sel(crack_level=level).to_numpy()
     r1t = residuals["residual_method1_thesis"].sel(crack_level=level).to_numpy()
-    spectrum = indicators["spectrum_magnitude"].sel(crack_level=level)
-    freq = indicators["frequency"].to_numpy()
-    bin_hz = float(freq[1] - freq[0])
-    mesh = np.asarray(residuals.attrs["mesh_harmonic_frequencies_hz"], dtype=float)
-    shaft = np.asarray(residuals.attrs["shaft_harmonic_frequencies_hz"], dtype=float)
     variant = residuals.attrs.get("method1_variant", "two_sided").replace("_", "-")
 
     fig, axes = plt.subplots(4, 1, figsize=(8, 11), layout="constrained")
@@ -50,31 +45,7 @@ def make_figure(signals: xr.Dataset, residuals: xr.Dataset, indicators: xr.Datas
         xlim=(t[0], t[-1]),
     )
 
-    ax = axes[1]
-    mag = spectrum.to_numpy()
-    ax.semilogy(freq[1:], mag[1:], color="0.35", lw=0.9, label="|X(f)| (DC bin not shown)")
-    for marks, color, marker, label in (
-        (mesh, "C3", "v", r"removed: $f_m \ldots$" + f"{mesh.size}" + r"$f_m$"),
-        (shaft, "C1", "o", r"removed: $f_1 \ldots$" + f"{shaft.size}" + r"$f_1$"),
-    ):
-        idx = np.rint(marks / bin_hz).astype(int)
-        ax.plot(
-            freq[idx],
-            mag[idx],
-            ls="none",
-            marker=marker,
-            color=color,
-            ms=6,
-            mfc="none",
-            label=label,
-        )
-    ax.set(
-        xlabel="frequency [Hz]",
-        ylabel="|X(f)| [m]",
-        title="(b) spectrum (1000-point FFT, 10 Hz bins) with the removed components",
-        xlim=(0, freq[-1] + bin_hz),
-    )
-    ax.legend(loc="lower center", ncols=3)
+    _spectrum_panel(axes[1], indicators, residuals, level)
 
     ax = axes[2]
     if variant != "thesis":
@@ -107,3 +78,36 @@ def make_figure(signals: xr.Dataset, residuals: xr.Dataset, indicators: xr.Datas
     )
     fig.suptitle(f"Figure 5.2: residual signal by Method 1 at {level:.2f} % crack")
     return fig
+
+
+def _spectrum_panel(ax, indicators: xr.Dataset, residuals: xr.Dataset, level: float) -> None:
+    """(b): the spectrum with the removed mesh and shaft harmonics marked."""
+    spectrum = indicators["spectrum_magnitude"].sel(crack_level=level)
+    freq = indicators["frequency"].to_numpy()
+    bin_hz = float(freq[1] - freq[0])
+    mesh = np.asarray(residuals.attrs["mesh_harmonic_frequencies_hz"], dtype=float)
+    shaft = np.asarray(residuals.attrs["shaft_harmonic_frequencies_hz"], dtype=float)
+    mag = spectrum.to_numpy()
+    ax.semilogy(freq[1:], mag[1:], color="0.35", lw=0.9, label="|X(f)| (DC bin not shown)")
+    for marks, color, marker, label in (
+        (mesh, "C3", "v", r"removed: $f_m \ldots$" + f"{mesh.size}" + r"$f_m$"),
+        (shaft, "C1", "o", r"removed: $f_1 \ldots$" + f"{shaft.size}" + r"$f_1$"),
+    ):
+        idx = np.rint(marks / bin_hz).astype(int)
+        ax.plot(
+            freq[idx],
+            mag[idx],
+            ls="none",
+            marker=marker,
+            color=color,
+            ms=6,
+            mfc="none",
+            label=label,
+        )
+    ax.set(
+        xlabel="frequency [Hz]",
+        ylabel="|X(f)| [m]",
+        title="(b) spectrum (1000-point FFT, 10 Hz bins) with the removed components",
+        xlim=(0, freq[-1] + bin_hz),
+    )
+    ax.legend(loc="lower center", ncols=3)

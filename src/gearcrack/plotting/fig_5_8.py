@@ -38,18 +38,33 @@ def sk_axes(ax: Axes, freq: np.ndarray, sk: np.ndarray, n_outliers: int) -> None
     ax.figure.legend(loc="outside lower center", ncols=3)
 
 
+def sk_figure(
+    indicators: xr.Dataset, variable: str, members: str, n_outliers: int, describe, suptitle: str
+) -> Figure:
+    """Spectral kurtosis ``variable`` of the datasets ``members`` (Figures 5.8 and 5.10).
+
+    ``describe(levels)`` names the datasets in the title (their crack levels [percent]).
+    """
+    values = indicators[variable].to_numpy()
+    levels = indicators["crack_level"].to_numpy()[indicators[members]]
+    fig, ax = plt.subplots(figsize=(9, 5), layout="constrained")
+    sk_axes(ax, indicators["frequency"].to_numpy(), values, n_outliers)
+    below = np.mean(values[np.isfinite(values)] < 3) * 100
+    ax.set_title(f"{describe(levels)}; {below:.0f} % of the bins below 3")
+    fig.suptitle(suptitle)
+    return fig
+
+
 def make_figure(indicators: xr.Dataset) -> Figure:
     """Spectral kurtosis across the spectral-kurtosis datasets against frequency."""
-    sk = indicators["spectral_kurtosis"]
-    freq = indicators["frequency"].to_numpy()
-    members = indicators["crack_level"].to_numpy()[indicators["spectral_kurtosis_member"]]
-    values = sk.to_numpy()
-    fig, ax = plt.subplots(figsize=(9, 5), layout="constrained")
-    sk_axes(ax, freq, values, N_OUTLIERS)
-    below = np.mean(values[np.isfinite(values)] < 3) * 100
-    ax.set_title(
-        f"{members.size} datasets, crack levels {members.min():.0f} % to {members.max():.2f} % "
-        f"(q2 = 0); {below:.0f} % of the bins below 3"
+    return sk_figure(
+        indicators,
+        "spectral_kurtosis",
+        "spectral_kurtosis_member",
+        N_OUTLIERS,
+        lambda levels: (
+            f"{levels.size} datasets, crack levels {levels.min():.0f} % to "
+            f"{levels.max():.2f} % (q2 = 0)"
+        ),
+        "Figure 5.8: spectral kurtosis (eq 5.6)",
     )
-    fig.suptitle("Figure 5.8: spectral kurtosis (eq 5.6)")
-    return fig

@@ -23,31 +23,72 @@ def snr_positions(snrs: np.ndarray) -> tuple[np.ndarray, list[str]]:
     return x, labels
 
 
+def _width(name: str) -> float:
+    """Line width: the thesis's most sensitive indicator, the frequency-domain FGP, stands out."""
+    return 2.4 if name == "frequency_fgp" else 1.1
+
+
+def _draw_indicator(ax, x, order, first, ok, not_detected, color, marker, width) -> None:
+    """One indicator's earliest detection level against SNR: line, filled and open markers."""
+    y = np.where(np.isnan(first), not_detected, first)
+    sel = order[ok[order]]
+    ax.plot(x[sel], y[sel], "-", color=color, lw=width, alpha=0.8)
+    det = sel[~np.isnan(first[sel])]
+    miss = sel[np.isnan(first[sel])]
+    ax.plot(x[det], y[det], marker, color=color, ms=6, mec="k", mew=0.4)
+    ax.plot(x[miss], y[miss], marker, color=color, ms=6, mfc="white", mew=1.3)
+
+
+def _legend(fig: Figure, spare, indicators: list[str], colors: dict) -> None:
+    """The indicators' legend, in the spare panel if there is one."""
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=colors[name],
+            lw=_width(name),
+            marker=MARKERS[i % len(MARKERS)],
+            mec="k",
+            mew=0.4,
+            ms=6,
+        )
+        for i, name in enumerate(indicators)
+    ]
+    handles.append(Line2D([], [], ls="", marker="o", color="0.3", mfc="white", mew=1.3, ms=6))
+    names = [
+        INDICATORS[name].display_name
+        + (" (thesis: most sensitive)" if name == "frequency_fgp" else "")
+        for name in indicators
+    ] + ["open marker: not detected"]
+    if spare is not None:
+        spare.legend(handles, names, loc="center", ncols=2, title="indicator", frameon=False)
+    else:
+        fig.legend(handles, names, loc="outside lower center", ncols=7)
+
+
 def make_figure(noise: xr.Dataset) -> Figure:
     """Earliest detection level [% crack] of each indicator against SNR, per signal kind."""
-    first = noise["earliest_detection_level"].transpose("snr_db", "signal", "indicator")
-    values = noise["indicator_value"]
+    first = noise["earliest_detection_level"].transpose("snr_db", "signal", "indicator").to_numpy()
     applicable = (
-        values.notnull()
+        noise["indicator_value"]
+        .notnull()
         .any(("realization", "crack_level"))
         .transpose("snr_db", "signal", "indicator")
+        .to_numpy()
     )
-    snrs = noise["snr_db"].to_numpy()
-    x, labels = snr_positions(snrs)
+    x, labels = snr_positions(noise["snr_db"].to_numpy())
     order = np.argsort(x)
-    levels = noise["crack_level"].to_numpy()[noise["detection_candidate"].to_numpy()]
-    top = float(levels.max())
+    top = float(noise["crack_level"].to_numpy()[noise["detection_candidate"].to_numpy()].max())
     nd = top + 9.0  # the "not detected" row
     signals = noise["signal"].to_numpy().astype(str).tolist()
     indicators = noise["indicator"].to_numpy().astype(str).tolist()
     colors = {name: plt.get_cmap("tab20")(i % 20) for i, name in enumerate(indicators)}
     span = float(np.ptp(x)) or 10.0
     dodge = np.linspace(-0.018, 0.018, len(indicators)) * span
-    ncols = 3
-    nrows = math.ceil((len(signals) + 1) / ncols)
+    nrows = math.ceil((len(signals) + 1) / 3)
     fig, axes = plt.subplots(
         nrows,
-        ncols,
+        3,
         figsize=(13, 4.2 * nrows + 0.6),
         sharex=True,
         sharey=True,
@@ -55,23 +96,12 @@ def make_figure(noise: xr.Dataset) -> Figure:
         squeeze=False,
     )
     flat = axes.ravel()
-    for ax, signal in zip(flat, signals, strict=False):
-        gi = signals.index(signal)
+    for gi, (ax, signal) in enumerate(zip(flat, signals, strict=False)):
         for ii, name in enumerate(indicators):
-            ok = applicable.to_numpy()[:, gi, ii]
-            if not ok.any():
-                continue
-            f = first.to_numpy()[:, gi, ii]
-            y = np.where(np.isnan(f), nd, f)
-            xs = x + dodge[ii]
-            sel = order[ok[order]]
-            lw = 2.4 if name == "frequency_fgp" else 1.1  # the thesis's most sensitive one
-            ax.plot(xs[sel], y[sel], "-", color=colors[name], lw=lw, alpha=0.8)
-            det = sel[~np.isnan(f[sel])]
-            miss = sel[np.isnan(f[sel])]
-            mk = MARKERS[ii % len(MARKERS)]
-            ax.plot(xs[det], y[det], mk, color=colors[name], ms=6, mec="k", mew=0.4)
-            ax.plot(xs[miss], y[miss], mk, color=colors[name], ms=6, mfc="white", mew=1.3)
+            if applicable[:, gi, ii].any():
+                marker = MARKERS[ii % len(MARKERS)]
+                args = (first[:, gi, ii], applicable[:, gi, ii], nd, colors[name], marker)
+                _draw_indicator(ax, x + dodge[ii], order, *args, _width(name))
         ax.axhspan(top + 4.5, nd + 6, color="0.88", zorder=0)
         ax.axhline(top + 4.5, color="0.4", lw=0.8)
         ax.set_title(SIGNAL_NAMES.get(signal, signal), loc="left")
@@ -87,35 +117,11 @@ def make_figure(noise: xr.Dataset) -> Figure:
         ax.set_xlim(x.min() - 0.08 * span, x.max() + 0.08 * span)
         ax.tick_params(labelbottom=True)
         ax.set_xlabel("SNR [dB]")
-    handles = [
-        Line2D(
-            [],
-            [],
-            color=colors[name],
-            lw=2.4 if name == "frequency_fgp" else 1.1,
-            marker=MARKERS[i % len(MARKERS)],
-            mec="k",
-            mew=0.4,
-            ms=6,
-        )
-        for i, name in enumerate(indicators)
-    ]
-    handles.append(Line2D([], [], ls="", marker="o", color="0.3", mfc="white", mew=1.3, ms=6))
-    names = [
-        INDICATORS[name].display_name
-        + (" (thesis: most sensitive)" if name == "frequency_fgp" else "")
-        for name in indicators
-    ] + ["open marker: not detected"]
-    legend_ax = flat[len(signals)] if len(flat) > len(signals) else None
-    if legend_ax is not None:
-        legend_ax.legend(handles, names, loc="center", ncols=2, title="indicator", frameon=False)
-    else:
-        fig.legend(handles, names, loc="outside lower center", ncols=7)
-    a = noise.attrs
+    _legend(fig, flat[len(signals)] if len(flat) > len(signals) else None, indicators, colors)
     fig.suptitle(
         "Earliest crack level detected with probability ≥ "
-        f"{float(a.get('required_probability', 0.9)):g} at a false-alarm rate of "
-        f"{float(a.get('false_alarm', 0.02)):g} ({noise.sizes['realization']} noisy campaigns "
+        f"{float(noise.attrs['required_probability']):g} at a false-alarm rate of "
+        f"{float(noise.attrs['false_alarm']):g} ({noise.sizes['realization']} noisy campaigns "
         "per SNR)"
     )
     return fig
