@@ -232,6 +232,9 @@ def campaign(x: np.ndarray, snr: float, r: int, seed: int, **kw) -> tuple[dict, 
             d = rec
             if name == "original":
                 d = res.difference_signal(rec, **COMMON, remove_mean=remove_mean)
+                h = res.Harmonics(N, FS, FM, F1, 8, 10, remove_mean)
+                amplitudes = h.mesh_amplitudes(np.fft.rfft(rec, axis=-1))
+                v |= {"fm0": ind.fm0(rec, amplitudes), "er": ind.energy_ratio(d, h.regular(rec))}
             v |= {"fm4": ind.fm4(d), "m6a": ind.m6a(d), "m8a": ind.m8a(d)}
         if name in ("residual_method1", "residual_method2", "tsa_residual"):
             v["na4"] = ind.na4(rec)
@@ -246,7 +249,7 @@ def campaign(x: np.ndarray, snr: float, r: int, seed: int, **kw) -> tuple[dict, 
 
 SINGLE_SIGNAL = ("peak", "rms", "crest_factor", "kurtosis", "s_r", "s_alpha")
 # Record by record and in batches the moments are summed in another order: round-off apart.
-_ROUND_OFF = ("kurtosis", "s_r", "s_alpha", "fm4", "m6a", "m8a", "na4")
+_ROUND_OFF = ("kurtosis", "s_r", "s_alpha", "fm4", "m6a", "m8a", "na4", "er")
 
 
 @pytest.mark.parametrize(

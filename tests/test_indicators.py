@@ -367,3 +367,34 @@ def test_fgp_pair_of_huge_excesses_and_zero_sigma0():
     assert np.all(np.isnan(f[2])) and np.all(np.isnan(f1[2]))
     with pytest.raises(ValueError, match="sigma0"):
         ind.fgp_pair(x, np.nan, k=3.0)
+
+
+# --- FM0 and the energy ratio -----------------------------------------------------------------
+def test_fm0_closed_forms():
+    # A pure mesh tone A cos: peak-to-peak 2A over its amplitude A.
+    n = 1000
+    t = np.arange(n)
+    tone = 3.0 * np.cos(2 * np.pi * 19 * t / n)
+    assert ind.fm0(tone, [3.0]) == pytest.approx(2.0, rel=1e-12)
+    # Two records at once, each against its own harmonics; a scale leaves it unchanged.
+    records = np.stack([tone, 1e-6 * tone + 5.0])
+    # (the offset 5 leaves the small tone 1e-10 of round-off)
+    np.testing.assert_allclose(ind.fm0(records, [[3.0], [3e-6]]), [2.0, 2.0], rtol=1e-9)
+    # A pulse raises the peak-to-peak level, not the harmonics: FM0 grows.
+    pulse = tone.copy()
+    pulse[100] += 6.0
+    assert ind.fm0(pulse, [3.0]) == pytest.approx((pulse.max() - pulse.min()) / 3.0)
+    assert ind.fm0(pulse, [3.0]) > 3.5
+    assert np.isnan(ind.fm0(tone, [0.0]))
+
+
+def test_energy_ratio_closed_forms():
+    n = 1000
+    t = np.arange(n)
+    regular = 2.0 * np.cos(2 * np.pi * 19 * t / n) + 1.0 * np.cos(2 * np.pi * 38 * t / n)
+    rest = 0.3 * np.cos(2 * np.pi * 23 * t / n) + 0.4 * np.sin(2 * np.pi * 60 * t / n)
+    # RMS of on-bin tones: amplitude / sqrt 2; the mean does not count.
+    expected = math.hypot(0.3, 0.4) / math.hypot(2.0, 1.0)
+    assert ind.energy_ratio(rest + 7.0, regular) == pytest.approx(expected, rel=1e-12)
+    assert ind.energy_ratio(ind.Moments(rest), ind.Moments(regular)) == pytest.approx(expected)
+    assert np.isnan(ind.energy_ratio(rest, np.zeros(n)))

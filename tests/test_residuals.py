@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from gearcrack import residuals
-from gearcrack.residuals import harmonic_bins, residual_method2
+from gearcrack.residuals import Harmonics, harmonic_bins, residual_method2
 
 # A generic test setup (not the thesis's numbers): every frequency below lies on an FFT bin.
 FS = 8000.0
@@ -224,3 +224,25 @@ def test_method2_bad_arguments():
         residual_method2(x, x[:-1])
     with pytest.raises(ValueError, match="shaft_angle"):
         residual_method2(x, x, T[:-1], T)
+
+
+def test_harmonics_regular_signal_and_amplitudes():
+    rng = np.random.default_rng(31)
+    mesh = sum(tone(r * FM, rng.uniform(0.5, 2.0), rng.uniform(0, 6)) for r in range(1, 9))
+    rest = tone(3 * F1, 0.3) + tone(FM + F1, 0.2) + tone(1234 * 5.0, 0.05) + 7.0
+    h = Harmonics(N, FS, FM, F1, 8, 10, False)
+    x = mesh + rest
+    spectrum = h.spectrum(x)
+    # The regular signal is the mesh harmonics alone; their amplitudes as the tones were made.
+    np.testing.assert_allclose(h.regular(x), mesh, atol=1e-12)
+    np.testing.assert_allclose(h.regular(None, spectrum), mesh, atol=1e-12)
+    amplitudes = [np.abs(np.fft.rfft(mesh))[b] * 2 / N for b in h.mesh]
+    np.testing.assert_allclose(h.mesh_amplitudes(spectrum), amplitudes, rtol=1e-12)
+    # Method 1 and the difference signal from one spectrum equal the functions.
+    np.testing.assert_array_equal(
+        h.method1(x, "two_sided", spectrum), residual_method1(x, FS, FM, F1)
+    )
+    np.testing.assert_array_equal(h.difference(x, spectrum), difference_signal(x, FS, FM, F1))
+    # A component at fs/2 has amplitude |X| / n.
+    nyquist = Harmonics(N, FS, FS / 2, F1, 1, 1, False)
+    assert nyquist.mesh_amplitudes(nyquist.spectrum(tone(FS / 2, 1.5)))[0] == pytest.approx(1.5)

@@ -23,6 +23,7 @@ clean detection table compares a rise above the reference (``up``) or the size o
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -143,6 +144,11 @@ class Batch:
             self._moments["difference"] = ind.Moments(self._difference)
         return self._moments["difference"]
 
+    @functools.cached_property
+    def regular_moments(self) -> ind.Moments:
+        """Moments of the regular meshing signal of the ``original`` records."""
+        return ind.Moments(self.harmonics.regular(None, self.spectrum))
+
     def fgp_pair(self, kind: str) -> tuple[FloatArray, FloatArray]:
         """FGP and FGP1 of ``kind`` against its baseline spread."""
         if kind not in self._fgp:
@@ -212,6 +218,14 @@ def _fgp1(batch: Batch, kind: str) -> FloatArray:
     return batch.fgp_pair(kind)[1]
 
 
+def _fm0(batch: Batch, kind: str) -> FloatArray:
+    return ind.fm0(batch.moments(kind), batch.harmonics.mesh_amplitudes(batch.spectrum))
+
+
+def _energy_ratio(batch: Batch, kind: str) -> FloatArray:
+    return ind.energy_ratio(batch.difference_moments(kind), batch.regular_moments)
+
+
 def _frequency_fgp(batch: Batch, kind: str) -> FloatArray:
     return batch.frequency_fgp()
 
@@ -241,6 +255,10 @@ _ENTRIES = (
         "M6A of the difference signal (Zakrajsek 1993)"),
     ("m8a", _of_difference(ind.m8a), _DIFFERENCES, "1", "both", "M8A",
         "M8A of the difference signal (Zakrajsek 1993)"),
+    ("fm0", _fm0, _ORIGINAL, "1", "both", "FM0",
+        "FM0, peak-to-peak over the summed mesh-harmonic amplitudes (Stewart 1977)"),
+    ("er", _energy_ratio, _ORIGINAL, "1", "both", "ER",
+        "energy ratio ER, RMS of the difference over the regular signal (Swansson 1980)"),
     ("frequency_fgp", _frequency_fgp, _ORIGINAL, "percent", "up", "frequency-domain FGP",
         "frequency-domain FGP of the original signal (section 5.3)"),
 )

@@ -21,6 +21,8 @@ Which indicator needs what:
   *difference signal* (:func:`gearcrack.residuals.difference_signal`);
 * :func:`na4` takes the whole sequence of residual records ordered by fault level, because its
   denominator averages the variance over the records so far;
+* :func:`fm0` needs the amplitudes of the mesh harmonics and :func:`energy_ratio` the regular
+  meshing signal (:class:`gearcrack.residuals.Harmonics`);
 * :func:`spectral_kurtosis` and :func:`baseline_statistics` reduce *across datasets*, and
   :func:`frequency_domain_fgp` compares a spectrum with per-bin baseline statistics.
 
@@ -50,10 +52,12 @@ __all__ = [
     "baseline_statistics",
     "change_from_healthy",
     "crest_factor",
+    "energy_ratio",
     "fft_magnitude",
     "fgp",
     "fgp1",
     "fgp_pair",
+    "fm0",
     "fm4",
     "frequency_domain_fgp",
     "kurtosis",
@@ -480,6 +484,59 @@ def na4(residuals: ArrayLike | Moments, axis: int = -1, run_axis: int = -2) -> F
     )
     running_var = np.cumsum(m.m2, axis=out_run_axis) / runs
     return _ratio(m.central(4), running_var**2)
+
+
+def fm0(x: ArrayLike | Moments, mesh_amplitudes: ArrayLike, axis: int = -1) -> FloatArray:
+    """FM0, the peak-to-peak level over the summed mesh-harmonic amplitudes (Stewart 1977).
+
+    ``FM0 = PP / sum_r P_r`` with ``PP = max x - min x`` and ``P_r`` the amplitude of the r-th
+    mesh harmonic ``r f_m`` (Zakrajsek et al. 1993; Lebold et al. 2000): a coarse indicator
+    of major faults, which raise the peak-to-peak level more than the meshing harmonics.  The
+    thesis does not use it.
+
+    Parameters
+    ----------
+    x
+        Signal(s), or their :class:`Moments`.
+    mesh_amplitudes
+        Amplitudes of the mesh harmonics [signal units] of each record, harmonics on the last
+        axis (:meth:`gearcrack.residuals.Harmonics.mesh_amplitudes`).
+    axis
+        Time axis of ``x`` to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        FM0 over the remaining axes; NaN where every harmonic amplitude is 0.
+    """
+    total = np.sum(np.asarray(mesh_amplitudes, dtype=np.float64), axis=-1)
+    return _ratio(_moments(x, axis).ptp, total)
+
+
+def energy_ratio(
+    difference: ArrayLike | Moments, regular: ArrayLike | Moments, axis: int = -1
+) -> FloatArray:
+    """Energy ratio ER, the RMS of the difference signal over the RMS of the regular signal.
+
+    ``ER = RMS(d) / RMS(y)`` (Swansson 1980; Lebold et al. 2000), with ``d`` the difference
+    signal (:func:`gearcrack.residuals.difference_signal`) and ``y`` the regular meshing signal,
+    the mesh harmonics alone (:meth:`gearcrack.residuals.Harmonics.regular`): meant for heavy,
+    distributed damage, which moves energy out of the meshing harmonics.  RMS about the mean,
+    as :func:`rms`.  The thesis does not use it.
+
+    Parameters
+    ----------
+    difference, regular
+        Difference and regular signal(s) of the same records, or their :class:`Moments`.
+    axis
+        Time axis to reduce.
+
+    Returns
+    -------
+    numpy.ndarray of float64
+        ER over the remaining axes; NaN where the regular signal is 0.
+    """
+    return _ratio(rms(difference, axis), rms(regular, axis))
 
 
 # --- comparison with the healthy state -------------------------------------------------------

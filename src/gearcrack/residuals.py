@@ -139,7 +139,7 @@ class Harmonics:
     For records of ``n`` samples at ``fs``: the mesh harmonics ``r f_m`` (``r = 1 ..
     n_mesh_harmonics``), their first-order sidebands ``r f_m +- f_1`` and the shaft harmonics
     ``l f_1`` (``l = 1 .. n_shaft_harmonics``), each at the bin nearest its frequency
-    (:func:`harmonic_bins`).  :meth:`method1` and :meth:`difference` work from
+    (:func:`harmonic_bins`).  :meth:`method1`, :meth:`difference` and :meth:`regular` work from
     one spectrum ``rfft(x)`` that the caller may pass in, so a record is transformed once for
     all of them (and for the frequency-domain indicators).
 
@@ -222,6 +222,22 @@ class Harmonics:
     def difference(self, x: ArrayLike, spectrum: np.ndarray | None = None) -> FloatArray:
         """The difference signal of ``x`` (:func:`difference_signal`)."""
         return self._without(x, self.difference_bins, spectrum)
+
+    def regular(self, x: ArrayLike, spectrum: np.ndarray | None = None) -> FloatArray:
+        """The regular meshing signal of ``x``: its mesh harmonics alone (zero mean)."""
+        spectrum = self.spectrum(x) if spectrum is None else spectrum
+        kept = np.zeros_like(spectrum)
+        kept[..., self.mesh] = spectrum[..., self.mesh]
+        return np.fft.irfft(kept, n=self.n, axis=-1)
+
+    def mesh_amplitudes(self, spectrum: np.ndarray) -> FloatArray:
+        """Amplitudes of the mesh harmonics from ``spectrum = rfft(x)``, harmonics last.
+
+        ``2 |X_k| / n`` (``|X_k| / n`` at the Nyquist bin): a component ``A cos(2 pi f t)``
+        on bin k gives A.
+        """
+        scale = np.where(2 * self.mesh == self.n, 1.0, 2.0) / self.n
+        return np.abs(spectrum[..., self.mesh]) * scale
 
     def _without(self, x: ArrayLike, bins: np.ndarray, spectrum: np.ndarray | None) -> FloatArray:
         # rfft/irfft = zeroing bin k and its twin n - k, so the result is exactly real.
