@@ -1,6 +1,8 @@
 # Configuration: validated once before any job runs; settings reach the jobs through one params
 # factory (study_settings); the studies' targets and job chunks.
 import ast
+import os
+import shlex
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -189,6 +191,20 @@ def figure_data(wildcards):
     return {stage: f"results/{wildcards.study}/{stage}.nc" for stage in FIGURE_DATA[wildcards.fig]}
 
 
+def figure_datasets(wildcards, input):
+    """The figure job's dataset arguments: ``NAME=PATH`` for each NetCDF input, shell-quoted."""
+    return " ".join(shlex.quote(f"{name}={input[name]}") for name in FIGURE_DATA[wildcards.fig])
+
+
+# Shell jobs run the Python that runs Snakemake, as its script: jobs do, or with --use-conda
+# (or a container) the environment's ``python``.  An environment variable, not part of the
+# command: moving the virtual environment reruns no job.
+_deployment = getattr(workflow, "deployment_settings", None)
+os.environ["GEARCRACK_JOB_PYTHON"] = (
+    "python" if getattr(_deployment, "deployment_method", None) else sys.executable
+)
+
+
 def module_sources(module):
     """The source files of the gearcrack module ``module`` and of every gearcrack module it
     imports, directly or through others (with the packages' __init__ files)."""
@@ -224,11 +240,16 @@ def imported_modules(path):
     return IMPORTS[path]
 
 
-# The code of each figure: its module and every module of ours it imports, so that editing code
-# reruns every figure it affects and no other.
-# The figure script saves through gearcrack.io.
+# The code of each figure: its module and every module of ours it imports, with the figure job's
+# (gearcrack.plotting.server, which saves through gearcrack.io), so that editing code reruns
+# every figure it affects and no other.
 FIGURE_CODE = {
-    fig: sorted(set(module_sources(f"gearcrack.plotting.{fig}") + module_sources("gearcrack.io")))
+    fig: sorted(
+        set(
+            module_sources(f"gearcrack.plotting.{fig}")
+            + module_sources("gearcrack.plotting.server")
+        )
+    )
     for fig in FIGURE_DATA
 }
 

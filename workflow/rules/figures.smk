@@ -1,6 +1,7 @@
 # Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting; it
 # and every module of ours it imports are inputs (FIGURE_CODE), so that editing code reruns the
-# figures it affects and no other.
+# figures it affects and no other.  The job (gearcrack.plotting.server) draws in a forked child
+# of a warm process, which saves it most of its start-up.
 
 
 rule figure:
@@ -22,8 +23,9 @@ rule figure:
     conda:
         "../envs/gearcrack.yaml"
     params:
-        figure="{fig}",
+        datasets=figure_datasets,
     message:
         "Figure {wildcards.fig} of study {wildcards.study}"
-    script:
-        "../scripts/figure.py"
+    shell:
+        '"$GEARCRACK_JOB_PYTHON" -m gearcrack.plotting.server {wildcards.fig:q} {output:q} {log:q} '
+        "{params.datasets}"
