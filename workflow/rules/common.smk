@@ -205,23 +205,28 @@ os.environ["GEARCRACK_JOB_PYTHON"] = (
 )
 
 
+SOURCES = {}
+
+
 def module_sources(module):
     """The source files of the gearcrack module ``module`` and of every gearcrack module it
     imports, directly or through others (with the packages' __init__ files)."""
-    found, pending = {}, [module]
-    while pending:
-        name = pending.pop()
-        parts = name.split(".")
-        for depth in range(1, len(parts) + 1):  # importing a.b.c runs a and a.b first
-            package = Path("src", *parts[:depth], "__init__.py")
-            if package.is_file():
-                found.setdefault(".".join(parts[:depth]), package)
-        path = Path("src", *parts).with_suffix(".py")
-        if name in found or not path.is_file():
-            continue
-        found[name] = path
-        pending += imported_modules(path)
-    return sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+    if module not in SOURCES:
+        found, pending = {}, [module]
+        while pending:
+            name = pending.pop()
+            parts = name.split(".")
+            for depth in range(1, len(parts) + 1):  # importing a.b.c runs a and a.b first
+                package = Path("src", *parts[:depth], "__init__.py")
+                if package.is_file():
+                    found.setdefault(".".join(parts[:depth]), package)
+            path = Path("src", *parts).with_suffix(".py")
+            if name in found or not path.is_file():
+                continue
+            found[name] = path
+            pending += imported_modules(path)
+        SOURCES[module] = sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+    return SOURCES[module]
 
 
 IMPORTS = {}

@@ -29,6 +29,10 @@ papermill.execute_notebook(
     kernel_name="python3",
     progress_bar=False,
     record_timing=False,  # nbclient's per-cell timestamps
+    # Written once at the end, not after every cell (with its images, ~7 MB each time), and the
+    # kernel stopped without the graceful shutdown's wait: the same notebook, ~1 s sooner.
+    request_save_on_cell_execute=False,
+    shutdown_kernel="immediate",
 )
 
 nb = nbformat.read(notebook, as_version=4)
