@@ -11,7 +11,8 @@ Measures, side by side in one run on this machine:
   :mod:`gearcrack.bdf` (per level of a 36-level batch);
 * the whole default study cold (``snakemake -j2`` from an empty results/ in a temporary copy
   of the working tree) with the summed job time per rule (the rules' ``benchmark:`` files),
-  a no-op rerun, and the rerun after editing one figure's code;
+  a no-op rerun, and the rerun after editing one figure's code (with the figure jobs'
+  server of :mod:`gearcrack.plotting.server` and without it);
 * the scaling table of ``benchmarks/scaling.py`` (10, 100, 1000 levels; 0.1 s and 1 s).
 Writes ``results/benchmarks.json`` and prints a table.
 """
@@ -77,10 +78,20 @@ def workflow_timings() -> dict[str, float]:
         with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
             code.write("# edited\n")
         edited = _snakemake(copy, "-j2")
+        # The same edit with every figure drawn in its job's own process (no figure server,
+        # as in a SLURM job or where the server cannot run).
+        with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
+            code.write("# edited again\n")
+        os.environ["GEARCRACK_FIGURE_SERVER"] = "0"
+        try:
+            edited_in_process = _snakemake(copy, "-j2")
+        finally:
+            del os.environ["GEARCRACK_FIGURE_SERVER"]
     return {
         "study_cold_s": cold,
         "study_noop_s": noop,
         "edit_one_figure_s": edited,
+        "edit_one_figure_without_figure_server_s": edited_in_process,
         "study_cold_by_rule": per_rule,
     }
 

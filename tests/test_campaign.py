@@ -130,7 +130,9 @@ def test_infinite_snr_equals_the_clean_pipeline_exactly():
                 np.testing.assert_array_equal(out.get(signal, indicator)[0, r], clean)
     np.testing.assert_array_equal(out.get("original", "frequency_fgp")[0, 1], fd["frequency_fgp"])
     # The TSA rows are the TSA functions applied to the clean records.
-    avg = tsa.time_synchronous_average(x, THETA, samples_per_revolution=334).average
+    avg = tsa.time_synchronous_average(
+        x, THETA, samples_per_revolution=334, method="fourier"
+    ).average
     r = tsa.tsa_residual(avg, 8, 10, 19)
     d = tsa.tsa_difference(avg, 8, 10, 19)
     np.testing.assert_array_equal(out.get("tsa_residual", "kurtosis")[0, 0], ind.kurtosis(r))

@@ -178,7 +178,9 @@ def test_noise_free_values_equal_the_clean_analysis_exactly(dataset, signals):
     # The noise-free TSA example is the TSA residual of the clean records.
     x = signals["y1"].to_numpy()[[0, 8, 10]]  # 0, 10 and 60 %
     angle = tsa.nominal_shaft_angle(x.shape[1], 4000.0, 10.0)
-    avg = tsa.time_synchronous_average(x, angle, samples_per_revolution=400).average
+    avg = tsa.time_synchronous_average(
+        x, angle, samples_per_revolution=400, method="fourier"
+    ).average
     np.testing.assert_array_equal(dataset["tsa_residual_example"], tsa.tsa_residual(avg, 4, 5, 19))
     assert float(dataset["noise_std"].sel(snr_db=math.inf)) == 0
 

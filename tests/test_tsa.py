@@ -85,12 +85,14 @@ def test_fourier_tsa_reproduces_synchronous_signal_exactly(n, revs):
     theta = theta0 + 2 * np.pi * revs * np.arange(n) / n
     x = synchronous(theta, orders)
     m = 128
-    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=m)
+    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=m, method="fourier")
     np.testing.assert_allclose(grid, theta0 + 2 * np.pi * np.arange(m) / m, rtol=0, atol=1e-15)
     expected = synchronous(grid, orders)
     np.testing.assert_allclose(avg, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
     # Any subset of revolutions gives the same average.
-    first, _ = time_synchronous_average(x, theta, samples_per_revolution=m, revolutions=1)
+    first, _ = time_synchronous_average(
+        x, theta, samples_per_revolution=m, revolutions=1, method="fourier"
+    )
     np.testing.assert_allclose(first, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
 
 
@@ -99,7 +101,7 @@ def test_fourier_tsa_keeps_every_order_of_the_record():
     theta = nominal_shaft_angle(N, FS, F1)
     orders = {0: (1.0, 0.0), 19: (1.0, 0.3), 95: (0.5, 1.0), 166: (0.25, 2.0)}
     avg, grid = time_synchronous_average(
-        synchronous(theta, orders), theta, samples_per_revolution=334
+        synchronous(theta, orders), theta, samples_per_revolution=334, method="fourier"
     )
     np.testing.assert_allclose(avg, synchronous(grid, orders), rtol=0, atol=1e-12)
 
@@ -108,7 +110,7 @@ def test_fourier_tsa_drops_orders_above_half_the_grid():
     theta = nominal_shaft_angle(N, FS, F1)
     low, high = {5: (1.0, 0.2)}, {60: (1.0, 0.4)}
     x = synchronous(theta, low) + synchronous(theta, high)
-    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=100)
+    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=100, method="fourier")
     np.testing.assert_allclose(avg, synchronous(grid, low), rtol=0, atol=1e-12)
 
 
@@ -138,7 +140,7 @@ def test_cubic_tsa_with_varying_speed():
     lin, _ = time_synchronous_average(x, theta, samples_per_revolution=200, method="linear")
     np.testing.assert_allclose(lin, synchronous(grid, orders), rtol=0, atol=5e-3)
     with pytest.raises(ValueError, match="equally spaced"):
-        time_synchronous_average(x, theta, samples_per_revolution=200)
+        time_synchronous_average(x, theta, samples_per_revolution=200, method="fourier")
 
 
 def test_cubic_tsa_averages_only_whole_revolutions_inside_the_record():
@@ -175,7 +177,7 @@ def test_tsa_reduces_white_noise_by_sqrt_revolutions(n, revs, m, kept):
     seeds = 400
     noise = rng.standard_normal((seeds, n))
     avg, grid = time_synchronous_average(
-        synchronous(theta, orders) + noise, theta, samples_per_revolution=m
+        synchronous(theta, orders) + noise, theta, samples_per_revolution=m, method="fourier"
     )
     residual = avg - synchronous(grid, orders)
     power = np.mean(residual**2, axis=-1)  # per seed
@@ -250,7 +252,7 @@ def test_once_per_revolution_impulse_appears_at_its_angle():
     mesh = synchronous(theta, random_orders(rng, [19, 38, 57, 95]))
     x = 10 * mesh + 0.3 * periodic_pulse(theta, at, 0.05) + 0.05 * rng.standard_normal(N)
     m = 334
-    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=m)
+    avg, grid = time_synchronous_average(x, theta, samples_per_revolution=m, method="fourier")
     r = tsa_residual(avg, 8, 10, TEETH)
     # The grid starts at the first sample's angle (0.4 rad), not at 0.
     offset = np.abs(np.angle(np.exp(1j * (grid - at))))
@@ -272,9 +274,9 @@ def test_synchronous_component():
     )
     # Its TSA equals the TSA of the record it came from.
     x = sync + rng.standard_normal(N)
-    a, _ = time_synchronous_average(x, theta, samples_per_revolution=334)
+    a, _ = time_synchronous_average(x, theta, samples_per_revolution=334, method="fourier")
     b, _ = time_synchronous_average(
-        synchronous_component(x, theta), theta, samples_per_revolution=334
+        synchronous_component(x, theta), theta, samples_per_revolution=334, method="fourier"
     )
     np.testing.assert_allclose(a, b, atol=1e-12)
 
@@ -290,9 +292,9 @@ def test_less_than_one_revolution_raises(method):
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"samples_per_revolution": 1}, "samples_per_revolution"),
-        ({"samples_per_revolution": 100, "revolutions": 0}, "revolutions"),
-        ({"samples_per_revolution": 100, "revolutions": 4}, "exceeds"),
+        ({"samples_per_revolution": 1, "method": "fourier"}, "samples_per_revolution"),
+        ({"samples_per_revolution": 100, "revolutions": 0, "method": "fourier"}, "revolutions"),
+        ({"samples_per_revolution": 100, "revolutions": 4, "method": "fourier"}, "exceeds"),
         ({"samples_per_revolution": 100, "method": "spline"}, "method"),
     ],
 )
@@ -307,11 +309,15 @@ def test_given_spectrum_gives_the_same_average():
     x = np.random.default_rng(7).standard_normal((4, N))
     spectrum = np.fft.rfft(x, axis=-1)
     for m in (334, 100):
-        a = time_synchronous_average(x, theta, samples_per_revolution=m)
-        b = time_synchronous_average(x, theta, samples_per_revolution=m, spectrum=spectrum)
+        a = time_synchronous_average(x, theta, samples_per_revolution=m, method="fourier")
+        b = time_synchronous_average(
+            x, theta, samples_per_revolution=m, spectrum=spectrum, method="fourier"
+        )
         np.testing.assert_array_equal(a.average, b.average)
     with pytest.raises(ValueError, match="rfft of signal"):
-        time_synchronous_average(x, theta, samples_per_revolution=334, spectrum=spectrum[0])
+        time_synchronous_average(
+            x, theta, samples_per_revolution=334, spectrum=spectrum[0], method="fourier"
+        )
     with pytest.raises(ValueError, match="only used with method='fourier'"):
         time_synchronous_average(
             x, theta, samples_per_revolution=334, method="cubic", spectrum=spectrum
@@ -321,10 +327,18 @@ def test_given_spectrum_gives_the_same_average():
 def test_bad_records():
     theta = nominal_shaft_angle(N, FS, F1)
     with pytest.raises(ValueError, match="whole number"):
-        time_synchronous_average(np.ones(900), theta[:900], samples_per_revolution=100)
+        time_synchronous_average(
+            np.ones(900), theta[:900], samples_per_revolution=100, method="fourier"
+        )
     with pytest.raises(ValueError, match="one angle per sample"):
-        time_synchronous_average(np.ones(N), theta[:-1], samples_per_revolution=100)
+        time_synchronous_average(
+            np.ones(N), theta[:-1], samples_per_revolution=100, method="fourier"
+        )
     with pytest.raises(ValueError, match="increase strictly"):
-        time_synchronous_average(np.ones(N), theta[::-1], samples_per_revolution=100)
+        time_synchronous_average(
+            np.ones(N), theta[::-1], samples_per_revolution=100, method="fourier"
+        )
     with pytest.raises(ValueError, match="real-valued"):
-        time_synchronous_average(np.ones(N) + 0j, theta, samples_per_revolution=100)
+        time_synchronous_average(
+            np.ones(N) + 0j, theta, samples_per_revolution=100, method="fourier"
+        )

@@ -246,8 +246,8 @@ def time_synchronous_average(
     shaft_angle: ArrayLike,
     *,
     samples_per_revolution: int,
+    method: Method,
     revolutions: int | None = None,
-    method: Method = "fourier",
     spectrum: ArrayLike | None = None,
 ) -> TimeSynchronousAverage:
     """Time synchronous average over whole shaft revolutions (Braun 1975; McFadden 1987).
@@ -258,7 +258,7 @@ def time_synchronous_average(
 
     Resampling (``method``; McFadden 1989 compares such interpolators):
 
-    * ``"fourier"`` (default): band-limited (trigonometric) interpolation.  The record must be
+    * ``"fourier"``: band-limited (trigonometric) interpolation.  The record must be
       sampled at equally spaced angles (constant speed) and span a whole number ``R`` of
       revolutions (``n dtheta = 2 pi R``; see :func:`whole_revolution_record`); it is then one
       period of a periodic function whose Fourier series is evaluated on the grid.  Synchronous
