@@ -1,7 +1,6 @@
 # Configuration: validated once before any job runs; settings reach the jobs through one params
 # factory (study_settings); the studies' targets and job chunks.
 import ast
-import os
 import shlex
 import sys
 from pathlib import Path
@@ -196,13 +195,19 @@ def figure_datasets(wildcards, input):
     return " ".join(shlex.quote(f"{name}={input[name]}") for name in FIGURE_DATA[wildcards.fig])
 
 
-# Shell jobs run the Python that runs Snakemake, as its script: jobs do, or with --use-conda
-# (or a container) the environment's ``python``.  An environment variable, not part of the
-# command: moving the virtual environment reruns no job.
-_deployment = getattr(workflow, "deployment_settings", None)
-os.environ["GEARCRACK_JOB_PYTHON"] = (
-    "python" if getattr(_deployment, "deployment_method", None) else sys.executable
-)
+def job_python():
+    """The Python of the figure jobs (a param: a job reruns when its interpreter changes).
+
+    The one that runs Snakemake, as for its script: jobs, or with --use-conda (or a container)
+    the environment's ``python``.  Relative to the working directory when it lies inside it (a
+    .venv), so that moving the whole tree reruns no job.
+    """
+    if getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None):
+        return "python"
+    executable = Path(sys.executable).absolute()
+    if executable.is_relative_to(Path.cwd()):
+        return str(executable.relative_to(Path.cwd()))
+    return str(executable)
 
 
 SOURCES = {}

@@ -23,9 +23,10 @@ rule figure:
     conda:
         "../envs/gearcrack.yaml"
     params:
+        python=job_python(),
         datasets=figure_datasets,
     message:
         "Figure {wildcards.fig} of study {wildcards.study}"
     shell:
-        '"$GEARCRACK_JOB_PYTHON" -m gearcrack.plotting.server {wildcards.fig:q} {output:q} {log:q} '
+        "{params.python:q} -m gearcrack.plotting.server {wildcards.fig:q} {output:q} {log:q} "
         "{params.datasets}"
