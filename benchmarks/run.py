@@ -12,7 +12,8 @@ Measures, side by side in one run on this machine:
   :mod:`gearcrack.bdf` (per level of a 36-level batch);
 * the whole default study cold (``snakemake -j2`` from an empty results/ in a temporary copy
   of the working tree) with the summed job time per rule (the rules' ``benchmark:`` files),
-  a no-op rerun, and the rerun after editing one figure's code;
+  a no-op rerun, and the rerun after editing one figure's code (with the figure jobs'
+  server of :mod:`gearcrack.plotting.server` and without it);
 * the scaling table of ``benchmarks/scaling.py`` (10, 100, 1000 levels; 0.1 s and 1 s).
 Writes ``results/benchmarks.json`` and prints a table.
 """
@@ -79,10 +80,20 @@ def workflow_timings() -> dict[str, float]:
         with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
             code.write("# edited\n")
         edited = _snakemake(copy, "-j2")
+        # The same edit with every figure drawn in its job's own process (no figure server,
+        # as in a SLURM job or where the server cannot run).
+        with open(copy / "src/gearcrack/plotting/fig_3_2.py", "a") as code:
+            code.write("# edited again\n")
+        os.environ["GEARCRACK_FIGURE_SERVER"] = "0"
+        try:
+            edited_in_process = _snakemake(copy, "-j2")
+        finally:
+            del os.environ["GEARCRACK_FIGURE_SERVER"]
     return {
         "study_cold_s": cold,
         "study_noop_s": noop,
         "edit_one_figure_s": edited,
+        "edit_one_figure_without_figure_server_s": edited_in_process,
         "study_cold_by_rule": per_rule,
     }
 
@@ -103,17 +114,17 @@ def rule_totals(results: Path) -> dict[str, dict[str, float]]:
 def ode15s_emulation(study: config.Study) -> dict[str, float]:
     """The thesis_ode15s solve of one level by scipy's BDF vs per level of a 36-level batch."""
     settings = study.settings
-    dynamics = settings["dynamics"]
+    dynamics = settings.dynamics
     f1 = config.shaft_frequency(study.gearbox)
-    record = settings["record"]
-    fs, samples = record["sample_rate_hz"], round(record["duration_s"] * record["sample_rate_hz"])
+    record = settings.record
+    fs, samples = record.sample_rate_hz, round(record.duration_s * record.sample_rate_hz)
     model = config.gearbox_model(study.gearbox, study.pair, dynamics)
     cracks = [level.crack for level in study.levels[-36:]]
     theta, k = mesh_stiffness(
         study.pair,
         cracks,
-        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-        cracked_tooth=settings["crack"]["cracked_tooth"],
+        samples_per_mesh=settings.stiffness.samples_per_mesh,
+        cracked_tooth=settings.crack.cracked_tooth,
     )
     series = [
         TrigSeries.from_series(
@@ -123,7 +134,7 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
                 healthy=False,
                 mesh_frequency=study.pair.n_pinion * f1,
                 shaft_frequency=f1,
-                settings=settings["fourier"],
+                settings=settings.fourier,
             )[0],
             f1,
         )
@@ -133,9 +144,9 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
         sample_rate=fs,
         samples=samples,
         shaft_frequency=f1,
-        rtol=dynamics["rtol"],
-        atol=dynamics["atol"],
-        settling_time=dynamics["settling_time_s"],
+        rtol=dynamics.rtol,
+        atol=dynamics.atol,
+        settling_time=dynamics.settling_time_s,
     )
     scipy_s, _ = timed(lambda: simulate_absolute_ivp(model, series[-1], **common))
     batch_s, _ = timed(lambda: simulate_absolute_bdf(model, series, **common))
@@ -173,24 +184,23 @@ def fillet_stiffness_timing(study: config.Study, thesis_s: float) -> dict[str, f
 
 def main() -> int:
     load_at_start = os.getloadavg()[0]
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    study = config.load_studies(workflow_config, ROOT, "workflow/schemas")["thesis"]
+    study = config.load_study(ROOT / "config" / "config.yaml", "thesis", root=ROOT)
     settings = study.settings
     cracks = [level.crack for level in study.levels]
     stiffness_time, (theta, k) = timed(
         lambda: mesh_stiffness(
             study.pair,
             cracks,
-            samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-            cracked_tooth=settings["crack"]["cracked_tooth"],
+            samples_per_mesh=settings.stiffness.samples_per_mesh,
+            cracked_tooth=settings.crack.cracked_tooth,
         ),
         repeat=3,
     )
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
     system = linear_system(model)
     k_of_t = PeriodicStiffness(theta, k[-1], config.shaft_frequency(study.gearbox))
-    record = settings["record"]
-    fs, samples = record["sample_rate_hz"], round(record["duration_s"] * record["sample_rate_hz"])
+    record = settings.record
+    fs, samples = record.sample_rate_hz, round(record.duration_s * record.sample_rate_hz)
     ours_time, ours = timed(
         lambda: simulate(system, k_of_t, sample_rate=fs, samples=samples), repeat=3
     )
@@ -218,8 +228,8 @@ def main() -> int:
         results[f"{name}_s"] = seconds
         results[f"{name}_ratio"] = seconds / ours_time
         results[f"{name}_max_difference_of_rms"] = float(np.max(np.abs(y - y_ours)) / y_ours.std())
-    studies = config.load_studies(workflow_config, ROOT, "workflow/schemas")
-    results |= ode15s_emulation(studies["thesis_ode15s"])
+    ode15s = config.load_study(ROOT / "config" / "config.yaml", "thesis_ode15s", root=ROOT)
+    results |= ode15s_emulation(ode15s)
     results |= workflow_timings()
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     import scaling  # noqa: PLC0415 (a sibling script, not a package)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -13,9 +14,10 @@ import pytest
 import xarray as xr
 
 from gearcrack import analysis as an
+from gearcrack import config, detection, io, settings, tsa
 from gearcrack import indicators as ind
-from gearcrack import io, noise, tsa
 from gearcrack import noise_study as ns
+from gearcrack.campaign import NOISY_INDICATORS, NOISY_SIGNALS
 from gearcrack.plotting import fig_noise_1, fig_noise_2, fig_noise_3, fig_noise_4
 from tests.test_analysis import SETTINGS, synthetic_signals
 
@@ -30,6 +32,11 @@ NOISE = {
     "example_levels_percent": [0.0, 10.0, 60.0],
     "figure_snr_db": 20.0,
 }
+RECORD = settings.section("record", {"sample_rate_hz": 4000, "duration_s": 0.1})
+
+
+def noise_settings(**changes) -> settings.NoiseSettings:
+    return settings.section("noise", NOISE | changes)
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +46,7 @@ def signals() -> xr.Dataset:
 
 @pytest.fixture(scope="module")
 def dataset(signals) -> xr.Dataset:
-    return ns.noise_dataset(signals, NOISE, SETTINGS)
+    return ns.noise_dataset(signals, noise_settings(), SETTINGS)
 
 
 def stiffness() -> xr.Dataset:
@@ -57,41 +64,52 @@ def stiffness() -> xr.Dataset:
 
 # --- settings --------------------------------------------------------------------------------
 def test_default_settings_are_consistent():
-    cfg = ns.resolve_settings()
-    assert cfg["realizations"] >= 2 / cfg["false_alarm"] - 1  # two-sided quantile bound
+    cfg = settings.section("noise")
+    assert cfg.realizations >= 2 / cfg.false_alarm - 1  # two-sided quantile bound
+    assert config.noise_problems(cfg, RECORD) == []
     assert ns.indicator_directions(cfg)["frequency_fgp"] == "up"
     assert ns.indicator_directions(cfg)["kurtosis"] == "both"
-    assert ns.DEFAULT_SETTINGS["snr_db"] == [40.0, 20.0, 10.0, 0.0]  # not mutated
 
 
 @pytest.mark.parametrize(
     ("bad", "match"),
     [
-        ({"bogus": 1}, "unknown noise settings"),
-        ({"realizations": 100, "false_alarm": 0.01}, "needs >= 199 realizations"),
-        ({"rising_indicators": ["nope"]}, "unknown indicators"),
-        ({"snr_db": [10.0, 10.0]}, "repeat"),
-        ({"snr_db": [-math.inf]}, "snr_db"),
-        ({"noise_model": "bandlimited"}, "band_hz"),
-        ({"band_hz": [10.0, 100.0]}, "only used"),
-        ({"tsa_method": "spline"}, "tsa_method"),
-        ({"required_probability": 0.0}, "required_probability"),
+        ({"bogus": 1}, "'bogus' was unexpected"),
+        ({"snr_db": [10.0, 10.0]}, "non-unique"),
+        ({"tsa_method": "spline"}, "'spline' is not one of"),
+        ({"required_probability": 0.0}, "less than or equal to the minimum of 0"),
     ],
 )
-def test_resolve_settings_rejects(bad, match):
-    with pytest.raises(ValueError, match=match):
-        ns.resolve_settings(bad)
+def test_schema_rejects(bad, match):
+    with pytest.raises(settings.ConfigError, match=match):
+        settings.section("noise", bad)
+
+
+@pytest.mark.parametrize(
+    ("bad", "match"),
+    [
+        ({"realizations": 100, "false_alarm": 0.01}, "realizations: .* needs >= 199"),
+        ({"rising_indicators": ["nope"]}, "rising_indicators: unknown indicators"),
+        ({"snr_db": [-math.inf]}, "snr_db"),
+        ({"noise_model": "bandlimited"}, "band_hz"),
+        ({"noise_model": "bandlimited", "band_hz": [10.0, 3000.0]}, "fs/2 = 2000 Hz"),
+        ({"band_hz": [10.0, 100.0]}, "only used"),
+    ],
+)
+def test_settings_problems(bad, match):
+    (problem,) = config.noise_problems(settings.section("noise", bad), RECORD)
+    assert re.search(match, problem), problem
 
 
 def test_one_sided_thresholds_need_half_the_realizations():
-    every = list(noise.NOISY_INDICATORS)
-    assert ns.resolve_settings(
-        {"realizations": 99, "false_alarm": 0.01, "rising_indicators": every}
-    )
-    with pytest.raises(ValueError, match="needs >= 99"):
-        ns.resolve_settings({"realizations": 98, "false_alarm": 0.01, "rising_indicators": every})
+    every = list(NOISY_INDICATORS)
+    one_sided = {"false_alarm": 0.01, "rising_indicators": every}
+    assert not config.noise_problems(settings.section("noise", one_sided), RECORD)
+    fewer = settings.section("noise", one_sided | {"realizations": 98})
+    assert "needs >= 99" in config.noise_problems(fewer, RECORD)[0]
     # The Gaussian threshold has no such bound.
-    assert ns.resolve_settings({"realizations": 5, "threshold": "gaussian"})
+    gaussian = settings.section("noise", {"realizations": 5, "threshold": "gaussian"})
+    assert not config.noise_problems(gaussian, RECORD)
 
 
 # --- the dataset -----------------------------------------------------------------------------
@@ -99,7 +117,7 @@ def test_dims_units_and_attributes(dataset, signals):
     n_levels = signals.sizes["crack_level"]
     v = dataset["indicator_value"]
     assert v.dims == ("snr_db", "realization", "signal", "indicator", "crack_level")
-    assert v.shape == (3, 9, len(noise.NOISY_SIGNALS), len(noise.NOISY_INDICATORS), n_levels)
+    assert v.shape == (3, 9, len(NOISY_SIGNALS), len(NOISY_INDICATORS), n_levels)
     for name in ("detection_probability", "roc_auc", "roc_auc_signed"):
         assert dataset[name].dims == ("snr_db", "signal", "indicator", "crack_level")
     for name in ("threshold_lower", "threshold_upper", "earliest_detection_level"):
@@ -164,7 +182,9 @@ def test_noise_free_values_equal_the_clean_analysis_exactly(dataset, signals):
     # The noise-free TSA example is the TSA residual of the clean records.
     x = signals["y1"].to_numpy()[[0, 8, 10]]  # 0, 10 and 60 %
     angle = tsa.nominal_shaft_angle(x.shape[1], 4000.0, 10.0)
-    avg = tsa.time_synchronous_average(x, angle, samples_per_revolution=400).average
+    avg = tsa.time_synchronous_average(
+        x, angle, samples_per_revolution=400, method="fourier"
+    ).average
     np.testing.assert_array_equal(dataset["tsa_residual_example"], tsa.tsa_residual(avg, 4, 5, 19))
     assert float(dataset["noise_std"].sel(snr_db=math.inf)) == 0
 
@@ -181,9 +201,9 @@ def test_noisy_example_is_realization_zero(dataset):
 
 
 def test_deterministic_and_independent_of_workers(dataset, signals):
-    again = ns.noise_dataset(signals, NOISE, SETTINGS, workers=2)
+    again = ns.noise_dataset(signals, noise_settings(), SETTINGS, workers=2)
     xr.testing.assert_identical(again, dataset)
-    other = ns.noise_dataset(signals, NOISE | {"seed": 8}, SETTINGS)
+    other = ns.noise_dataset(signals, noise_settings(seed=8), SETTINGS)
     a = dataset["indicator_value"].sel(snr_db=20.0).to_numpy()
     b = other["indicator_value"].sel(snr_db=20.0).to_numpy()
     assert not np.array_equal(a, b, equal_nan=True)
@@ -191,7 +211,7 @@ def test_deterministic_and_independent_of_workers(dataset, signals):
 
 def test_levels_keep_their_noise_when_a_level_is_removed(dataset, signals):
     keep = [i for i in range(signals.sizes["crack_level"]) if i != 6]  # drop the 6 % level
-    part = ns.noise_dataset(signals.isel(crack_level=keep), NOISE | {"snr_db": [0.0]}, SETTINGS)
+    part = ns.noise_dataset(signals.isel(crack_level=keep), noise_settings(snr_db=[0.0]), SETTINGS)
     for signal in ("original", "residual_method1", "tsa_residual"):
         for indicator in ("rms", "kurtosis", "peak"):
             np.testing.assert_array_equal(
@@ -249,8 +269,7 @@ def test_thresholds_probabilities_and_roc(dataset):
 
 # --- the detection table ---------------------------------------------------------------------
 def test_detection_table_matches_the_dataset(dataset):
-    rows = ns.noise_detection_table(dataset, NOISE)
-    assert rows == ns.noise_detection_table(dataset)  # settings recorded in the attributes
+    rows = ns.noise_detection_table(dataset)
     first = dataset["earliest_detection_level"]
     pairs = {(r["signal"], r["indicator"]) for r in rows}
     assert ("residual_method1", "fm4") not in pairs  # not applicable: no row
@@ -268,7 +287,8 @@ def test_detection_table_matches_the_dataset(dataset):
     assert [r["snr_db"] for r in rows] == sorted((r["snr_db"] for r in rows), reverse=True)
 
 
-def test_detection_table_semantics_on_constructed_probabilities(dataset):
+def test_detection_semantics_on_constructed_probabilities(dataset):
+    """The sustained rule on the candidates (not the baseline members) sets the table's levels."""
     ds = dataset.copy(deep=True)
     levels = ds["crack_level"].to_numpy()  # 0, .1, .2, .3 (baseline), 2, 4, 6, 8, 10, 55, 60
     prob = ds["detection_probability"]
@@ -280,6 +300,11 @@ def test_detection_table_semantics_on_constructed_probabilities(dataset):
     baseline_only = [0.0, 1.0, 1.0, 1.0] + [0.0] * 7  # baseline members are no candidates
     for name, p in (("rms", dip), ("kurtosis", late), ("s_r", never), ("peak", baseline_only)):
         prob.loc[{**sel, "indicator": name}] = p
+    # The earliest detection level as noise_dataset computes it from the probabilities.
+    cand = ds["detection_candidate"].to_numpy()
+    p = prob.transpose("snr_db", "signal", "indicator", "crack_level").to_numpy()
+    first = detection.earliest_detection(levels[cand], p[..., cand], 0.8)
+    ds["earliest_detection_level"] = (("snr_db", "signal", "indicator"), first)
     rows = {
         r["indicator"]: r
         for r in ns.noise_detection_table(ds)

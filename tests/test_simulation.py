@@ -1,5 +1,7 @@
 """A chunk of crack levels simulated together equals the levels simulated one by one."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -12,9 +14,7 @@ from .conftest import ROOT
 
 
 def _study(name: str) -> config.Study:
-    workflow_config = config.load_yaml(ROOT / "config" / "config.yaml")
-    workflow_config["studies"] = [name]
-    return config.load_workflow(workflow_config, ROOT)[0][name]
+    return config.load_study(ROOT / "config" / "config.yaml", name, root=ROOT)
 
 
 @pytest.mark.parametrize("name", ["thesis", "thesis_ode15s"])
@@ -25,18 +25,18 @@ def test_chunk_equals_levels_one_by_one(name):
     theta, k = mesh_stiffness(
         study.pair,
         [level.crack for level in levels],
-        samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-        cracked_tooth=settings["crack"]["cracked_tooth"],
+        samples_per_mesh=settings.stiffness.samples_per_mesh,
+        cracked_tooth=settings.crack.cracked_tooth,
     )
-    record = settings["record"] | {"duration_s": 0.04}  # 1.2 revolutions keep this quick
+    record = dataclasses.replace(settings.record, duration_s=0.04)  # 1.2 revolutions: quick
     common = dict(
         n_pinion=study.pair.n_pinion,
         shaft_frequency=config.shaft_frequency(study.gearbox),
-        dynamics=settings["dynamics"],
-        fourier_settings=settings["fourier"],
+        dynamics=settings.dynamics,
+        fourier_settings=settings.fourier,
         record=record,
     )
-    model = config.gearbox_model(study.gearbox, study.pair, settings["dynamics"])
+    model = config.gearbox_model(study.gearbox, study.pair, settings.dynamics)
     healthy = [level.percent == 0 for level in levels]
     together = simulate_levels(model, theta, list(k), healthy=healthy, **common)
     assert len(together) == 3
@@ -44,8 +44,8 @@ def test_chunk_equals_levels_one_by_one(name):
         alone = simulate_level(model, theta, row, healthy=is_healthy, **common)
         # Every level is computed on its own (also inside the batched BDF): bit for bit.
         xr.testing.assert_identical(chunk_member, alone)
-        assert chunk_member.attrs["method"] == settings["dynamics"]["method"]
-        assert chunk_member.sizes["time"] == round(0.04 * record["sample_rate_hz"])
+        assert chunk_member.attrs["method"] == settings.dynamics.method
+        assert chunk_member.sizes["time"] == round(0.04 * record.sample_rate_hz)
 
 
 @pytest.mark.parametrize("name", ["example_metric", "thesis_ode15s"])
@@ -61,7 +61,7 @@ def test_accelerations_are_the_derivative_of_the_velocities(name):
     theta, k = mesh_stiffness(
         study.pair, [study.levels[-1].crack], samples_per_mesh=200, cracked_tooth=0
     )
-    dynamics = settings["dynamics"] | {"method": "periodic", "steps_per_sample": 4}
+    dynamics = dataclasses.replace(settings.dynamics, method="periodic", steps_per_sample=4)
     model = config.gearbox_model(study.gearbox, study.pair, dynamics)
     fs = 1.0e6
     signals = simulate_level(
@@ -72,8 +72,8 @@ def test_accelerations_are_the_derivative_of_the_velocities(name):
         n_pinion=study.pair.n_pinion,
         shaft_frequency=config.shaft_frequency(study.gearbox),
         dynamics=dynamics,
-        fourier_settings=settings["fourier"],
-        record={"sample_rate_hz": fs, "duration_s": 0.002},
+        fourier_settings=settings.fourier,
+        record=dataclasses.replace(settings.record, sample_rate_hz=fs, duration_s=0.002),
     )
     for dof in ("y1", "y2"):
         velocity = signals[f"{dof}_velocity"].to_numpy()

@@ -6,6 +6,7 @@ import math
 import pytest
 
 from gearcrack import analysis, config, validation
+from gearcrack.settings import section
 from gearcrack.stiffness import Crack, stiffness_dataset
 
 from .test_analysis import synthetic_signals
@@ -30,11 +31,11 @@ def results(thesis_pair):
         nodes=24,
         min_section_fraction=0.0,
     )
-    settings = analysis.resolve_settings({"baseline_levels_percent": [0.0, 0.1, 0.2, 0.3]})
-    indicators = analysis.indicator_dataset(
-        signals, analysis.residual_signals(signals, settings), settings
-    )
-    return validation.study_results(stiffness, signals, indicators, settings)
+    settings = section("analysis", {"baseline_levels_percent": [0.0, 0.1, 0.2, 0.3]})
+    residuals = analysis.residual_signals(signals, settings)
+    indicators = analysis.indicator_dataset(signals, residuals, settings)
+    variant = analysis.thesis_variant_indicators(signals, residuals, settings)
+    return validation.study_results(stiffness, signals, indicators, variant, settings)
 
 
 def test_every_check_yields_a_row(results, tmp_path):

@@ -1,63 +1,66 @@
-"""From validated configuration dictionaries to model objects.
+"""From validated configuration to the objects the science modules use, and the physical checks.
 
-The workflow validates ``config/config.yaml`` and each gearbox file against the JSON schemas in
-``workflow/schemas/`` first; these functions then build the objects the science modules use
-and run the physical checks that a schema cannot express.
+:mod:`gearcrack.settings` checks a configuration against the packaged schemas and types it;
+this module loads the gearbox file, builds the :class:`GearPair`, the crack grid and the
+:class:`Study`, and runs the checks a schema cannot express (an undercut pinion, a record
+shorter than a revolution, an unstable model, ...), each error naming the key and the reason.
+
+Entry points: :func:`load_workflow` (the Snakefile: every study ``config.yaml`` lists),
+:func:`load_study` (one study of a configuration file, e.g. from Python) and
+:func:`build_study` (one study from plain dictionaries, e.g. a point of a parameter sweep).
 """
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import functools
 import json
 import math
-import re
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from gearcrack import stiffness_models
+from gearcrack import catalogue, stiffness_models
 from gearcrack.geometry import GearPair, module_from_diametral_pitch
+from gearcrack.settings import (
+    AnalysisSettings,
+    ConfigError,
+    CrackSettings,
+    DynamicsSettings,
+    NoiseSettings,
+    RecordSettings,
+    StageSettings,
+    StudySettings,
+    from_mapping,
+    load_yaml,
+    packaged_schema,
+    schema_errors,
+)
 from gearcrack.stiffness import Crack
 
-
-class _Loader(yaml.SafeLoader):
-    """YAML loader that reads 2.068e11 as a number (YAML 1.2), not as a string (YAML 1.1)."""
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
-class ConfigError(ValueError):
-    """A user's configuration that cannot be run; the message names the field and the reason."""
-
-
-def load_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping, with a :class:`ConfigError` naming the file if it is not one."""
-    path = Path(path)
-    try:
-        data = yaml.load(path.read_text(), Loader=_Loader)  # noqa: S506 (safe loader)
-    except FileNotFoundError as err:
-        raise ConfigError(f"{path}: file not found") from err
-    except yaml.YAMLError as err:
-        raise ConfigError(f"{path}: not valid YAML ({err})") from err
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: expected a mapping of keys to values at the top level")
-    return data
+__all__ = [
+    "ConfigError",
+    "CrackLevel",
+    "Study",
+    "Sweep",
+    "build_study",
+    "check_gearbox",
+    "crack_grid",
+    "gear_pair",
+    "gearbox_model",
+    "load_gearbox",
+    "load_study",
+    "load_sweeps",
+    "load_workflow",
+    "load_yaml",
+    "noise_problems",
+    "schema_errors",
+    "study_settings",
+]
 
 
-def gear_pair(gearbox: dict[str, Any]) -> GearPair:
+def gear_pair(gearbox: Mapping[str, Any]) -> GearPair:
     """The :class:`GearPair` of a gearbox file (module taken from ``module_m`` or pitch)."""
     gp, material = gearbox["gear_pair"], gearbox["material"]
     if "module_m" in gp:
@@ -72,11 +75,11 @@ def gear_pair(gearbox: dict[str, Any]) -> GearPair:
         face_width=float(gp["face_width_m"]),
         youngs_modulus=float(material["youngs_modulus_pa"]),
         poisson_ratio=float(material["poisson_ratio"]),
-        addendum_coefficient=float(gp.get("addendum_coefficient", 1.0)),
+        addendum_coefficient=float(gp["addendum_coefficient"]),
     )
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclass(frozen=True)
 class CrackLevel:
     """One crack of the study's grid.
 
@@ -108,7 +111,7 @@ def crack_from_length(
 
 
 def crack_grid(
-    pair: GearPair, crack_settings: dict[str, Any], q1_max: float | None = None
+    pair: GearPair, crack: CrackSettings, q1_max: float | None = None
 ) -> list[CrackLevel]:
     """The study's crack levels, healthy first, sorted by crack length (section 3.2).
 
@@ -117,16 +120,13 @@ def crack_grid(
     levels given as percent of the full crack length 2 q1_max (modelling note 9).  ``q1_max`` is
     the stiffness model's (the thesis's eq 3.26 when ``None``).
     """
-    angle = math.radians(crack_settings["angle_deg"])
+    angle = math.radians(crack.angle_deg)
     q1_max = pair.q1_max(angle) if q1_max is None else q1_max
     full = 2 * q1_max
     lengths = [0.0]
-    lengths += _steps(crack_settings["q1_step_m"], q1_max)
-    lengths += [
-        q1_max + q2
-        for q2 in _steps(crack_settings["q2_step_m"], crack_settings["q2_max_fraction"] * q1_max)
-    ]
-    lengths += [p / 100 * full for p in crack_settings.get("extra_levels_percent", [])]
+    lengths += _steps(crack.q1_step_m, q1_max)
+    lengths += [q1_max + q2 for q2 in _steps(crack.q2_step_m, crack.q2_max_fraction * q1_max)]
+    lengths += [p / 100 * full for p in crack.extra_levels_percent]
     levels = {}
     for total in sorted(lengths):
         level = CrackLevel(
@@ -147,103 +147,56 @@ def _steps(step: float, maximum: float) -> list[float]:
     return [step * i for i in range(1, count + 1)]
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclass(frozen=True)
 class Study:
-    """A study's validated settings, its gearbox file's content and the objects built from them."""
+    """A study's validated settings, its gearbox file's content and the objects built from them.
+
+    ``warnings`` are the legal but suspicious inputs, each naming its consequence.
+    """
 
     name: str
-    settings: dict[str, Any]
+    settings: StudySettings
     gearbox: dict[str, Any]
     pair: GearPair
-    levels: list[CrackLevel]
+    levels: tuple[CrackLevel, ...]
+    warnings: tuple[str, ...]
 
     @property
     def crack_ids(self) -> list[str]:
         """Ids of the crack levels, healthy first."""
         return [level.id for level in self.levels]
 
+    def sections_json(self, sections) -> dict[str, Any]:
+        """The settings sections ``sections`` as JSON (a stage's params)."""
+        return self.settings.sections_json(self.gearbox, sections)
 
-def schema_errors(
-    data: dict[str, Any],
-    schema_path: str | Path,
-    source: str,
-    definition: str | None = None,
-) -> list[str]:
-    """Messages ``source: key.path: reason`` for every violation of a JSON schema (YAML file).
-
-    Missing optional keys are filled in ``data`` with the schema's defaults.  ``definition``
-    validates against ``#/$defs/DEFINITION`` of the schema instead of the whole.
-    """
-    validator = _validator(str(schema_path), definition)
-    messages = []
-    for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
-        where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-        messages.append(f"{source}: {where}: {error.message}")
-    return messages
+    def stage(self, sections) -> StageSettings:
+        """The typed settings sections ``sections``, as a workflow stage receives them."""
+        return StageSettings.from_json(self.name, self.sections_json(sections))
 
 
-@functools.cache
-def _validator(schema_path: str, definition: str | None):
-    """A JSON-schema validator that fills defaults, built once per schema (and definition)."""
-    import jsonschema  # noqa: PLC0415 (only needed when loading a workflow configuration)
-
-    schema = load_yaml(schema_path)
-    if definition is not None:
-        schema = {"$defs": schema["$defs"], "$ref": f"#/$defs/{definition}"}
-    base = jsonschema.Draft202012Validator
-    check_properties = base.VALIDATORS["properties"]
-
-    def fill_defaults(validator, properties, instance, schema):
-        if isinstance(instance, dict):
-            for key, sub in properties.items():
-                if isinstance(sub, dict) and "default" in sub:
-                    instance.setdefault(key, copy.deepcopy(sub["default"]))
-        yield from check_properties(validator, properties, instance, schema)
-
-    return jsonschema.validators.extend(base, {"properties": fill_defaults})(schema)
-
-
-def check_config(data: dict[str, Any], source: str, schema_path: str | Path) -> None:
-    """Raise :class:`ConfigError` listing every schema violation of ``data``."""
-    problems = schema_errors(data, schema_path, source)
-    if problems:
-        raise ConfigError("\n".join(problems))
-
-
+# --- loading ------------------------------------------------------------------------------------
 def load_workflow(
-    workflow_config: dict[str, Any], root: str | Path, workdir: str | Path | None = None
+    workflow_config: dict[str, Any], root: str | Path
 ) -> tuple[dict[str, Study], list[str]]:
-    """The workflow's entry point: check ``config.yaml``'s content and load every listed study.
+    """The Snakefile's entry point: check ``config.yaml``'s content, load every listed study.
 
-    The schemas are read from the workflow's source tree ``root``, the gearbox files relative to
-    the working directory ``workdir`` (default ``root``), where ``config/`` lives.  Returns the
-    studies and the warnings; raises :class:`ConfigError` with every problem.
-    """
-    schemas = Path(root).resolve() / "workflow/schemas"
-    check_config(workflow_config, "config", schemas / "config.schema.yaml")
-    warnings: list[str] = []
-    workdir = Path(root if workdir is None else workdir)
-    return load_studies(workflow_config, workdir, schemas, warnings), warnings
+    The configuration is validated once against the packaged schema (which fills the
+    defaults in ``workflow_config``), each listed study's gearbox file once against its schema.
 
-
-def load_studies(
-    workflow_config: dict[str, Any],
-    root: str | Path,
-    schema_dir: str | Path,
-    warnings: list[str] | None = None,
-) -> dict[str, Study]:
-    """Load, validate and check every study listed in ``studies``.
-
-    Legal but suspicious inputs are appended to ``warnings`` (when given), each naming its
-    consequence.
+    Returns
+    -------
+    studies, warnings
+        The studies by name, and the warnings (``study: consequence``).
 
     Raises
     ------
     ConfigError
         With one line per problem, each naming the file, the key and the reason.
     """
-    root = Path(root)
-    problems: list[str] = []
+    problems = schema_errors(workflow_config, "config", "config")
+    if problems:
+        raise ConfigError("\n".join(problems))
     studies: dict[str, Study] = {}
     for name in workflow_config["studies"]:
         if name not in workflow_config["study_settings"]:
@@ -252,77 +205,124 @@ def load_studies(
                 f"config: studies: '{name}' is not defined in study_settings (defined: {known})"
             )
             continue
-        settings = workflow_config["study_settings"][name]
+        data = workflow_config["study_settings"][name]
         try:
-            gearbox = load_yaml(root / settings["gearbox"])
+            gearbox = load_yaml(Path(root) / data["gearbox"])
         except ConfigError as err:
             problems.append(f"config: study_settings.{name}.gearbox: {err}")
             continue
-        found = schema_errors(
-            gearbox, Path(root) / schema_dir / "gearbox.schema.yaml", settings["gearbox"]
-        )
-        if found:
-            problems += found
-            continue
-        study, errors, cautions = load_study(name, settings, gearbox)
-        problems += errors
-        if warnings is not None:
-            warnings += cautions
-        if study is not None:
-            studies[name] = study
+        try:
+            gearbox = check_gearbox(gearbox, data["gearbox"])
+            studies[name] = build_study(name, from_mapping(StudySettings, data), gearbox)
+        except ConfigError as err:
+            problems += str(err).splitlines()
     if problems:
         raise ConfigError("\n".join(problems))
-    return studies
+    warnings = [f"{name}: {w}" for name, study in studies.items() for w in study.warnings]
+    return studies, warnings
 
 
-def load_study(
-    name: str,
-    settings: dict[str, Any],
-    gearbox: dict[str, Any],
-    where: str | None = None,
-) -> tuple[Study | None, list[str], list[str]]:
-    """Build a study from its schema-valid settings and gearbox content, and check it.
+def load_study(config_path: str | Path, name: str, *, root: str | Path | None = None) -> Study:
+    """One study of a workflow configuration file, validated (the packaged defaults filled).
 
-    ``settings["record"]`` is adjusted in place by ``record.whole_revolutions``.  Problems
-    are prefixed with ``where`` (default ``config: study_settings.NAME``) or name the gearbox
-    file; warnings with the study's name.
+    Parameters
+    ----------
+    config_path
+        The configuration, e.g. ``config/config.yaml``.
+    name
+        A key of its ``study_settings`` (it need not be listed in ``studies``).
+    root
+        Directory the study's gearbox path is relative to (the workflow's working
+        directory); default the current directory.
 
-    Returns
-    -------
-    study, errors, warnings
-        ``study`` is None when there are errors.
+    Raises
+    ------
+    ConfigError
+        Naming every problem of the configuration or the study.
     """
-    where = where if where is not None else f"config: study_settings.{name}"
+    workflow_config = load_yaml(config_path)
+    workflow_config["studies"] = [name]
+    studies, _ = load_workflow(workflow_config, Path.cwd() if root is None else root)
+    return studies[name]
+
+
+def study_settings(data: dict[str, Any], where: str) -> StudySettings:
+    """One study's settings from a plain dictionary (defaults filled in ``data``).
+
+    For a study that is not a block of ``config.yaml``, e.g. a point of a parameter sweep:
+    ``where`` starts every message (``config: sweep_settings.speed.points[3]``).
+    """
+    problems = schema_errors(data, "config", where, "#/$defs/study")
+    if problems:
+        raise ConfigError("\n".join(problems))
+    return from_mapping(StudySettings, data)
+
+
+def load_gearbox(path: str | Path, source: str | None = None) -> dict[str, Any]:
+    """A gearbox file's content, checked against its schema with the defaults filled."""
+    source = str(path) if source is None else source
+    return check_gearbox(load_yaml(path), source)
+
+
+def check_gearbox(gearbox: dict[str, Any], source: str) -> dict[str, Any]:
+    """``gearbox`` checked against the gearbox schema (defaults filled in place) and returned.
+
+    Raises
+    ------
+    ConfigError
+        Naming ``source``, the key and the reason of every violation.
+    """
+    problems = schema_errors(gearbox, "gearbox", source)
+    if problems:
+        raise ConfigError("\n".join(problems))
+    return gearbox
+
+
+def build_study(
+    name: str, settings: StudySettings, gearbox: Mapping[str, Any], *, where: str | None = None
+) -> Study:
+    """A study from validated settings and a validated gearbox, with the physical checks.
+
+    ``where`` starts the messages of the settings' errors (default
+    ``config: study_settings.<name>``); the gearbox's name them by ``settings.gearbox_file``.
+    With ``record.whole_revolutions`` the record is shortened first
+    (:func:`whole_revolution_duration`).
+
+    Raises
+    ------
+    ConfigError
+        With one line per problem.
+    """
+    where = f"config: study_settings.{name}" if where is None else where
+    box = settings.gearbox_file
+    gearbox = dict(gearbox)
     pair = gear_pair(gearbox)
-    physical = [f"{settings['gearbox']}: gear_pair: {p}" for p in pair.problems()]
-    model = stiffness_models.model_name(settings["stiffness"])
-    physical += [
-        f"{settings['gearbox']}: {p}"
-        for p in stiffness_models.gearbox_problems(pair, gearbox, model)
-    ]
+    physical = [f"{box}: gear_pair: {p}" for p in pair.problems()]
+    model = settings.stiffness.model
+    physical += [f"{box}: {p}" for p in stiffness_models.gearbox_problems(pair, gearbox, model)]
     if physical:
-        return None, physical, []
-    angle = math.radians(settings["crack"]["angle_deg"])
+        raise ConfigError("\n".join(physical))
+    angle = math.radians(settings.crack.angle_deg)
     try:
-        levels = crack_grid(
-            pair, settings["crack"], stiffness_models.q1_max(pair, gearbox, model, angle)
-        )
+        q1_max = stiffness_models.q1_max(pair, gearbox, model, angle)
+        levels = tuple(crack_grid(pair, settings.crack, q1_max))
     except ConfigError as err:
-        return None, [f"{where}.{err}"], []
-    study = Study(name, settings, gearbox, pair, levels)
+        raise ConfigError(f"{where}.{err}") from None
     try:
-        whole_revolutions(settings["record"], shaft_frequency(gearbox))
+        duration = whole_revolution_duration(settings.record, shaft_frequency(gearbox))
     except ValueError as err:
-        return None, [f"{where}.record.whole_revolutions: {err}"], []
-    errors, cautions = study_problems(study)
-    return (
-        None if errors else study,
-        [f"{where}.{e}" for e in errors],
-        [f"{name}: {c}" for c in cautions],
-    )
+        raise ConfigError(f"{where}.record.whole_revolutions: {err}") from None
+    record = dataclasses.replace(settings.record, duration_s=duration)
+    settings = dataclasses.replace(settings, record=record)
+    study = Study(name, settings, gearbox, pair, levels, ())
+    errors, warnings = study_problems(study)
+    if errors:
+        raise ConfigError("\n".join(e if e.startswith(box) else f"{where}.{e}" for e in errors))
+    return dataclasses.replace(study, warnings=tuple(warnings))
 
 
-@dataclasses.dataclass(frozen=True)
+# --- sweeps ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
 class Sweep:
     """A validated sweep: its axes and points, each point with its study.
 
@@ -344,10 +344,7 @@ class Sweep:
 
 
 def load_sweeps(
-    workflow_config: dict[str, Any],
-    root: str | Path,
-    schema_dir: str | Path,
-    warnings: list[str] | None = None,
+    workflow_config: dict[str, Any], root: str | Path, warnings: list[str] | None = None
 ) -> dict[str, Sweep]:
     """Expand and check every sweep listed in ``sweeps`` (``config.yaml`` already schema-valid).
 
@@ -355,7 +352,7 @@ def load_sweeps(
     schemas, then the physical checks.  A point's record must hold whole shaft revolutions:
     ``record.whole_revolutions: true`` in the base study (or the sweep's overrides) shortens
     each point's record to whole revolutions; otherwise a point that does not is an error
-    (a study only gets a warning).
+    (a study only gets a warning).  Warnings are appended to ``warnings`` when given.
 
     Raises
     ------
@@ -364,12 +361,11 @@ def load_sweeps(
     """
     from gearcrack import sweep as sw  # noqa: PLC0415
 
-    root, schema_dir = Path(root), Path(root) / schema_dir
     problems: list[str] = []
     sweeps: dict[str, Sweep] = {}
+    defined = workflow_config.get("sweep_settings", {})
     for name in workflow_config.get("sweeps", []):
         where = f"config: sweep_settings.{name}"
-        defined = workflow_config.get("sweep_settings", {})
         if name not in defined:
             known = ", ".join(sorted(defined)) or "none"
             problems.append(
@@ -386,20 +382,18 @@ def load_sweeps(
             continue
         base_settings = workflow_config["study_settings"][base]
         try:
-            gearbox = load_yaml(root / base_settings["gearbox"])
+            gearbox = load_yaml(Path(root) / base_settings["gearbox"])
             axes, points = sw.expand_sweep(name, settings, base_settings, gearbox)
         except (ConfigError, sw.SweepError) as err:
             problems.append(f"{where}: {err}" if isinstance(err, ConfigError) else str(err))
             continue
-        study_schema = _resolved_definition(schema_dir / "config.schema.yaml", "study")
-        gearbox_schema = load_yaml(schema_dir / "gearbox.schema.yaml")
         keys = [k for axis in axes for k in axis.keys] + list(settings.get("overrides", {}))
-        key_errors = [sw.key_problem(k, study_schema, gearbox_schema) for k in keys]
+        key_errors = [sw.key_problem(k, _study_schema(), packaged_schema("gearbox")) for k in keys]
         key_errors = [f"{where}: {e}" for e in key_errors if e]
         if key_errors:
             problems += key_errors
             continue
-        points, found, cautions = _check_points(name, points, schema_dir)
+        points, found, cautions = _check_points(name, points)
         problems += found
         if warnings is not None:
             warnings += cautions
@@ -413,9 +407,7 @@ def load_sweeps(
     return sweeps
 
 
-def _check_points(
-    name: str, points: list[Any], schema_dir: Path
-) -> tuple[list[Any], list[str], list[str]]:
+def _check_points(name: str, points: list[Any]) -> tuple[list[Any], list[str], list[str]]:
     """Validate each point of sweep ``name`` like a study.
 
     Returns the points with their :class:`Study` attached, the errors, and the warnings (each
@@ -433,21 +425,24 @@ def _check_points(
             problems.append(f"{where}: the same study as point {sw.describe_point(ids[point.id])}")
             continue
         ids[point.id] = point
-        found = schema_errors(
-            point.settings, schema_dir / "config.schema.yaml", "settings", definition="study"
-        )
-        found += schema_errors(point.gearbox, schema_dir / "gearbox.schema.yaml", "gearbox")
+        found = schema_errors(point.settings, "config", "settings", "#/$defs/study")
+        found += schema_errors(point.gearbox, "gearbox", "gearbox")
         if found:
             problems += [f"{where}: {f}" for f in found]
             continue
-        study, errors, warned = load_study(
-            f"sweeps/{name}/points/{point.id}", point.settings, point.gearbox, "settings"
-        )
-        if not errors:
-            errors = _revolution_problems(study)
+        try:
+            study = build_study(
+                f"sweeps/{name}/points/{point.id}",
+                from_mapping(StudySettings, point.settings),
+                point.gearbox,
+                where="settings",
+            )
+        except ConfigError as err:
+            problems += [f"{where}: {e}" for e in str(err).splitlines()]
+            continue
+        errors = _revolution_problems(study, point.settings["record"])
         problems += [f"{where}: {e}" for e in errors]
-        for warning in warned:
-            text = warning.split(": ", 1)[1]
+        for text in study.warnings:
             if "not a whole number" not in text:
                 cautions[text] = cautions.get(text, 0) + 1
         if not errors:
@@ -457,9 +452,8 @@ def _check_points(
     return checked, problems, warned
 
 
-def _revolution_problems(study: Study) -> list[str]:
-    """An error unless a sweep point's record holds whole shaft revolutions."""
-    record = study.settings["record"]
+def _revolution_problems(study: Study, record: Mapping[str, Any]) -> list[str]:
+    """An error unless a sweep point's record (as configured) holds whole shaft revolutions."""
     if record["whole_revolutions"]:
         return []  # adjusted by whole_revolutions (to half a sample where none is exact)
     revolutions = record["duration_s"] * shaft_frequency(study.gearbox)
@@ -472,29 +466,41 @@ def _revolution_problems(study: Study) -> list[str]:
     ]
 
 
-def _resolved_definition(schema_path: Path, definition: str) -> dict[str, Any]:
-    """A ``$defs`` entry of a schema, with ``$defs`` kept so its ``$ref``s resolve."""
-    schema = load_yaml(schema_path)
-    return {**schema["$defs"][definition], "$defs": schema["$defs"]}
+@functools.cache
+def _study_schema() -> dict[str, Any]:
+    """The schema of one study's settings, with ``$defs`` kept so its ``$ref``s resolve."""
+    schema = packaged_schema("config")
+    return {**schema["$defs"]["study"], "$defs": schema["$defs"]}
 
 
+# --- physical checks ------------------------------------------------------------------------------
 def study_problems(study: Study) -> tuple[list[str], list[str]]:
     """Physical errors and warnings of a study that its schema cannot express.
 
     Errors are ``key.path: reason`` relative to the study's settings, or start with the
     gearbox file's name; warnings name the consequence.
     """
-    settings, pair, gearbox = study.settings, study.pair, study.gearbox
     errors: list[str] = []
     warnings: list[str] = []
-    box = settings["gearbox"]
-    angle = math.radians(settings["crack"]["angle_deg"])
-    model = stiffness_models.model_name(settings["stiffness"])
+    for check in (_crack_problems, _record_problems, _fourier_problems, _noise_problems):
+        found, cautions = check(study)
+        errors += found
+        warnings += cautions
+    errors += _stability_problems(study)
+    warnings += _torque_warnings(study)
+    return errors, warnings
+
+
+def _crack_problems(study: Study) -> tuple[list[str], list[str]]:
+    """Cracks that sever the tooth, leave its flank, or sit on a tooth the pinion lacks."""
+    crack, pair, gearbox = study.settings.crack, study.pair, study.gearbox
+    model = study.settings.stiffness.model
+    angle = math.radians(crack.angle_deg)
     q1_max = stiffness_models.q1_max(pair, gearbox, model, angle)
     deepest = max(level.crack.q2 for level in study.levels)
+    errors, warnings = [], []
     cracks = [("crack", deepest)] + [
-        (f"crack.sample_cracks_m[{i}]", q2)
-        for i, (_, q2) in enumerate(settings["crack"].get("sample_cracks_m", []))
+        (f"crack.sample_cracks_m[{i}]", q2) for i, (_, q2) in enumerate(crack.sample_cracks_m)
     ]
     for key, q2 in cracks:
         if q2 >= q1_max:
@@ -507,13 +513,10 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
         f"crack.sample_cracks_m[{i}]": crack_from_length(
             pair, q1 if q2 == 0 else q1_max + q2, angle, q1_max
         )
-        for i, (q1, q2) in enumerate(settings["crack"].get("sample_cracks_m", []))
+        for i, (q1, q2) in enumerate(crack.sample_cracks_m)
     }
     errors += stiffness_models.crack_problems(
-        pair,
-        gearbox,
-        model,
-        {"crack.q2_max_fraction": study.levels[-1].crack, **samples},
+        pair, gearbox, model, {"crack.q2_max_fraction": study.levels[-1].crack, **samples}
     )
     warnings += stiffness_models.cautions(pair, gearbox, model)
     if model == "thesis" and 0 < deepest < q1_max and pair.crack_leaves_tooth(deepest, angle):
@@ -522,24 +525,30 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             "tooth flank; the model (like the thesis's) tracks only the crack's depth across "
             "the tooth, h_c2 = q2 sin(nu), not its height, so it still runs"
         )
-    for i, (q1, q2) in enumerate(settings["crack"].get("sample_cracks_m", [])):
+    for i, (q1, q2) in enumerate(crack.sample_cracks_m):
         if q2 == 0 and q1 > q1_max:
             errors.append(
                 f"crack.sample_cracks_m[{i}]: q1 = {q1 * 1e3:.2f} mm exceeds q1_max = "
                 f"{q1_max * 1e3:.2f} mm (give q2 > 0 for a longer crack)"
             )
-    if settings["crack"].get("cracked_tooth", 0) >= pair.n_pinion:
+    if crack.cracked_tooth >= pair.n_pinion:
         errors.append(
-            f"crack.cracked_tooth: {settings['crack']['cracked_tooth']} is not a tooth of a "
+            f"crack.cracked_tooth: {crack.cracked_tooth} is not a tooth of a "
             f"{pair.n_pinion}-tooth pinion (0 to {pair.n_pinion - 1})"
         )
-    f1 = shaft_frequency(gearbox)
-    fm = pair.n_pinion * f1
-    record = settings["record"]
-    fs = record["sample_rate_hz"]
-    if record["duration_s"] < 1 / f1:
+    return errors, warnings
+
+
+def _record_problems(study: Study) -> tuple[list[str], list[str]]:
+    """A record shorter than a revolution, under-sampled, or not whole in samples."""
+    record = study.settings.record
+    f1 = shaft_frequency(study.gearbox)
+    fm = study.pair.n_pinion * f1
+    fs = record.sample_rate_hz
+    errors, warnings = [], []
+    if record.duration_s < 1 / f1:
         errors.append(
-            f"record.duration_s: {record['duration_s']} s is shorter than one shaft revolution "
+            f"record.duration_s: {record.duration_s} s is shorter than one shaft revolution "
             f"(1/f1 = {1 / f1:.4g} s): a once-per-revolution crack would be missed"
         )
     if fm >= fs / 2:
@@ -547,85 +556,113 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
             f"record.sample_rate_hz: {fs} Hz does not resolve the mesh frequency "
             f"f_m = {fm:.4g} Hz (Nyquist {fs / 2:.4g} Hz)"
         )
-    errors += _residual_band_problems(settings.get("analysis", {}), fm, f1, fs)
-    samples = record["duration_s"] * fs
+    errors += _residual_band_problems(study.settings.analysis, fm, f1, fs)
+    samples = record.duration_s * fs
     if not math.isclose(samples, round(samples), abs_tol=1e-6):
         errors.append(f"record: duration_s x sample_rate_hz = {samples:g} is not a whole number")
-    revolutions = record["duration_s"] * f1
+    revolutions = record.duration_s * f1
     if not math.isclose(revolutions, round(revolutions), rel_tol=0, abs_tol=1e-6):
         warnings.append(
             f"the record holds {revolutions:.3f} shaft revolutions, not a whole number: "
             "spectra leak between bins and shaft-order sidebands smear"
         )
-    harmonics = settings["fourier"]
-    samples_per_rev = pair.n_pinion * settings["stiffness"]["samples_per_mesh"]
-    if 2 * harmonics["mesh_harmonics"] + 1 > settings["stiffness"]["samples_per_mesh"]:
-        errors.append(
-            f"fourier.mesh_harmonics: {harmonics['mesh_harmonics']} mesh harmonics need more "
-            f"than {2 * harmonics['mesh_harmonics']} stiffness samples per mesh period "
-            f"(stiffness.samples_per_mesh = {settings['stiffness']['samples_per_mesh']})"
-        )
-    if 2 * harmonics["shaft_harmonics"] + 1 > samples_per_rev:
-        errors.append(
-            f"fourier.shaft_harmonics: {harmonics['shaft_harmonics']} shaft harmonics need more "
-            f"than {2 * harmonics['shaft_harmonics']} stiffness samples per revolution"
-        )
-    errors += _stability_problems(study)
-    operation = gearbox["operation"]
-    balanced = operation["motor_torque_n_m"] * pair.gear_ratio
-    if not math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
-        consequence = (
-            "the drive decelerates uniformly (dynamics.torque: as_printed adds its d'Alembert "
-            "loads, changing the transmitted load)"
-            if settings["dynamics"]["torque"] == "as_printed"
-            else "dynamics.torque: balanced replaces it by M1 N2/N1"
-        )
-        warnings.append(
-            f"{box}: operation: load torque {operation['load_torque_n_m']} N m does not balance "
-            f"the motor torque through the ratio {pair.n_gear}/{pair.n_pinion} "
-            f"({balanced:.4g} N m): {consequence}"
-        )
     return errors, warnings
 
 
-def _residual_band_problems(analysis: dict[str, Any], fm: float, f1: float, fs: float) -> list:
-    """Errors if Method 1 would remove components above the Nyquist frequency (section 5.2.1).
-
-    The difference signal also removes the first-order sidebands, so the highest removed
-    component is ``n_mesh_harmonics f_m + f_1``.
-    """
-    nyquist = fs / 2 * (1 + 1e-9)
-    mesh = analysis.get("n_mesh_harmonics", 8)
-    shaft = analysis.get("n_shaft_harmonics", 10)
+def _fourier_problems(study: Study) -> tuple[list[str], list[str]]:
+    """More Fourier harmonics than the stiffness samples can carry."""
+    harmonics, samples = study.settings.fourier, study.settings.stiffness.samples_per_mesh
     errors = []
-    if mesh and mesh * fm + f1 > nyquist:
+    if 2 * harmonics.mesh_harmonics + 1 > samples:
         errors.append(
-            f"analysis.n_mesh_harmonics: Method 1 removes {mesh} mesh harmonics and their "
-            f"sidebands, up to {mesh} f_m + f_1 = {mesh * fm + f1:.6g} Hz, above the Nyquist "
-            f"frequency {fs / 2:.6g} Hz (record.sample_rate_hz = {fs:g}); use at most "
-            f"{int((fs / 2 - f1) // fm)} or sample faster"
+            f"fourier.mesh_harmonics: {harmonics.mesh_harmonics} mesh harmonics need more "
+            f"than {2 * harmonics.mesh_harmonics} stiffness samples per mesh period "
+            f"(stiffness.samples_per_mesh = {samples})"
         )
-    if shaft * f1 > nyquist:
+    if 2 * harmonics.shaft_harmonics + 1 > study.pair.n_pinion * samples:
         errors.append(
-            f"analysis.n_shaft_harmonics: {shaft} f_1 = {shaft * f1:.6g} Hz lies above the "
-            f"Nyquist frequency {fs / 2:.6g} Hz"
+            f"fourier.shaft_harmonics: {harmonics.shaft_harmonics} shaft harmonics need more "
+            f"than {2 * harmonics.shaft_harmonics} stiffness samples per revolution"
         )
-    return errors
+    return errors, []
+
+
+def _noise_problems(study: Study) -> tuple[list[str], list[str]]:
+    """Noise settings whose combination the schema cannot check."""
+    found = noise_problems(study.settings.noise, study.settings.record)
+    return [f"noise.{problem}" for problem in found], []
+
+
+def noise_problems(settings: NoiseSettings, record: RecordSettings) -> list[str]:
+    """What the schema cannot check of the noise settings: ``key: reason`` messages.
+
+    A NaN or ``-inf`` SNR, a band that does not fit the model or the record's Nyquist
+    frequency, an unknown rising indicator, and too few realizations for an empirical-quantile
+    threshold at the false-alarm rate (``1 / alpha - 1``, ``2 / alpha - 1`` two-sided).
+    """
+    problems = []
+    if any(math.isnan(s) or s == -math.inf for s in settings.snr_db):
+        problems.append(f"snr_db: {list(settings.snr_db)}: SNRs are numbers or .inf (no noise)")
+    if settings.noise_model == "bandlimited":
+        lo, hi = settings.band_hz or (math.nan, math.nan)
+        if not 0 <= lo < hi <= record.sample_rate_hz / 2:
+            problems.append(
+                f"band_hz: {settings.band_hz} must be [f_lo, f_hi] with 0 <= f_lo < f_hi <= "
+                f"fs/2 = {record.sample_rate_hz / 2:g} Hz for noise_model: bandlimited"
+            )
+    elif settings.band_hz is not None:
+        problems.append("band_hz: only used with noise_model: bandlimited")
+    unknown = sorted(set(settings.rising_indicators or ()) - set(catalogue.INDICATORS))
+    if unknown:
+        known = ", ".join(catalogue.INDICATORS)
+        problems.append(f"rising_indicators: unknown indicators {unknown} (known: {known})")
+    if settings.threshold == "quantile":
+        alpha = settings.false_alarm
+        both = "both" in catalogue.directions(settings.rising_indicators).values()
+        tail = alpha / 2 if both else alpha
+        n_min = math.ceil((1 - tail) / tail - 1e-9)
+        if settings.realizations < n_min:
+            problems.append(
+                f"realizations: false_alarm = {alpha:g} with a "
+                f"{'two-sided' if both else 'one-sided'} quantile threshold needs >= {n_min} "
+                f"realizations, got {settings.realizations}: raise noise.realizations or "
+                "noise.false_alarm"
+            )
+    return problems
+
+
+def _torque_warnings(study: Study) -> list[str]:
+    """A warning if the gearbox's torques do not balance through the gear ratio."""
+    operation, pair = study.gearbox["operation"], study.pair
+    balanced = operation["motor_torque_n_m"] * pair.gear_ratio
+    if math.isclose(operation["load_torque_n_m"], balanced, rel_tol=0.01):
+        return []
+    consequence = (
+        "the drive decelerates uniformly (dynamics.torque: as_printed adds its d'Alembert "
+        "loads, changing the transmitted load)"
+        if study.settings.dynamics.torque == "as_printed"
+        else "dynamics.torque: balanced replaces it by M1 N2/N1"
+    )
+    return [
+        f"{study.settings.gearbox_file}: operation: load torque {operation['load_torque_n_m']} "
+        f"N m does not balance the motor torque through the ratio {pair.n_gear}/{pair.n_pinion}"
+        f" ({balanced:.4g} N m): {consequence}"
+    ]
 
 
 def _stability_problems(study: Study) -> list[str]:
     """An error if the model is unstable at the pair's mean healthy mesh stiffness."""
     from gearcrack.dynamics import linear_system  # noqa: PLC0415 (keeps the Snakefile light)
 
-    system = linear_system(gearbox_model(study.gearbox, study.pair, study.settings["dynamics"]))
-    model = stiffness_models.model_name(study.settings["stiffness"])
+    system = linear_system(gearbox_model(study.gearbox, study.pair, study.settings.dynamics))
     rack = json.dumps(study.gearbox["gear_pair"], sort_keys=True)
+    model = study.settings.stiffness.model
     rate = system.growth_rate(_mean_healthy_stiffness(study.pair, model, rack))
     if rate < 0:
         return []
     return [
-        f"dynamics.mesh_force_sign: with '{study.settings['dynamics']['mesh_force_sign']}' the "
-        f"model of {study.settings['gearbox']} is unstable (a mode grows at {rate:.3g} 1/s at "
+        f"dynamics.mesh_force_sign: with '{study.settings.dynamics.mesh_force_sign}' the "
+        f"model of {study.settings.gearbox_file} is unstable (a mode grows at {rate:.3g} 1/s at "
         "the mean mesh stiffness): the printed sign makes the mesh force non-conservative, "
         "which only strong damping (like the thesis's Table 4.1) keeps stable; use 'newton'"
     ]
@@ -644,38 +681,63 @@ def _mean_healthy_stiffness(pair: GearPair, model: str, gear_pair_json: str) -> 
     return float(k.mean())
 
 
-def gearbox_model(gearbox: dict[str, Any], pair: GearPair, dynamics: dict[str, Any]):
-    """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings."""
+def _residual_band_problems(
+    analysis: AnalysisSettings, fm: float, f1: float, fs: float
+) -> list[str]:
+    """Errors if Method 1 would remove components above the Nyquist frequency (section 5.2.1).
+
+    The difference signal also removes the first-order sidebands, so the highest removed
+    component is ``n_mesh_harmonics f_m + f_1``.
+    """
+    nyquist = fs / 2 * (1 + 1e-9)
+    mesh, shaft = analysis.n_mesh_harmonics, analysis.n_shaft_harmonics
+    errors = []
+    if mesh and mesh * fm + f1 > nyquist:
+        errors.append(
+            f"analysis.n_mesh_harmonics: Method 1 removes {mesh} mesh harmonics and their "
+            f"sidebands, up to {mesh} f_m + f_1 = {mesh * fm + f1:.6g} Hz, above the Nyquist "
+            f"frequency {fs / 2:.6g} Hz (record.sample_rate_hz = {fs:g}); use at most "
+            f"{int((fs / 2 - f1) // fm)} or sample faster"
+        )
+    if shaft * f1 > nyquist:
+        errors.append(
+            f"analysis.n_shaft_harmonics: {shaft} f_1 = {shaft * f1:.6g} Hz lies above the "
+            f"Nyquist frequency {fs / 2:.6g} Hz"
+        )
+    return errors
+
+
+# Unit suffixes of the gearbox file's keys; without its unit a key names the model's field.
+_UNITS = ("_n_m_s_per_rad", "_n_m_per_rad", "_n_s_per_m", "_n_per_m", "_kg_m2", "_kg")
+
+
+def _without_unit(key: str) -> str:
+    return next(key.removesuffix(unit) for unit in _UNITS if key.endswith(unit))
+
+
+def gearbox_model(gearbox: Mapping[str, Any], pair: GearPair, dynamics: DynamicsSettings):
+    """The :class:`gearcrack.dynamics.GearboxModel` of a gearbox file and dynamics settings.
+
+    The masses (:func:`resolve_masses`) and supports map to the model's fields of the same
+    names without their units (``pinion_mass_kg`` -> ``pinion_mass``).
+    """
     from gearcrack.dynamics import GearboxModel  # noqa: PLC0415 (keeps the Snakefile light)
 
-    masses, supports = resolve_masses(gearbox, pair), gearbox["supports"]
+    parts = {**resolve_masses(gearbox, pair), **gearbox["supports"]}
     operation = gearbox["operation"]
     return GearboxModel(
-        pinion_mass=masses["pinion_mass_kg"],
-        gear_mass=masses["gear_mass_kg"],
-        pinion_inertia=masses["pinion_inertia_kg_m2"],
-        gear_inertia=masses["gear_inertia_kg_m2"],
-        motor_inertia=masses["motor_inertia_kg_m2"],
-        load_inertia=masses["load_inertia_kg_m2"],
+        **{_without_unit(key): value for key, value in parts.items()},
         base_radius_pinion=pair.base_radius_pinion,
         base_radius_gear=pair.base_radius_gear,
-        input_bearing_stiffness=supports["input_bearing_stiffness_n_per_m"],
-        output_bearing_stiffness=supports["output_bearing_stiffness_n_per_m"],
-        input_bearing_damping=supports["input_bearing_damping_n_s_per_m"],
-        output_bearing_damping=supports["output_bearing_damping_n_s_per_m"],
-        input_coupling_stiffness=supports["input_coupling_stiffness_n_m_per_rad"],
-        output_coupling_stiffness=supports["output_coupling_stiffness_n_m_per_rad"],
-        input_coupling_damping=supports["input_coupling_damping_n_m_s_per_rad"],
-        output_coupling_damping=supports["output_coupling_damping_n_m_s_per_rad"],
         mesh_damping_factor=gearbox["mesh"]["damping_factor_s"],
         motor_torque=operation["motor_torque_n_m"],
         load_torque=operation["load_torque_n_m"],
-        mesh_force_sign=dynamics["mesh_force_sign"],
-        torque=dynamics["torque"],
+        mesh_force_sign=dynamics.mesh_force_sign,
+        torque=dynamics.torque,
     )
 
 
-def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
+def resolve_masses(gearbox: Mapping[str, Any], pair: GearPair) -> dict[str, float]:
     """The six masses and inertias, given or derived from ``density_kg_per_m3``.
 
     Derived: pinion and gear are solid steel discs of their pitch radius r and the face width
@@ -694,8 +756,8 @@ def resolve_masses(gearbox: dict[str, Any], pair: GearPair) -> dict[str, float]:
     return masses
 
 
-def whole_revolutions(record: dict[str, Any], shaft_frequency_hz: float) -> None:
-    """With ``record.whole_revolutions``, shorten ``duration_s`` to whole shaft revolutions.
+def whole_revolution_duration(record: RecordSettings, shaft_frequency_hz: float) -> float:
+    """``record.duration_s``, shortened to whole shaft revolutions with ``whole_revolutions``.
 
     The longest record within the given duration that holds an integer number of revolutions
     and an integer number of samples (:func:`gearcrack.tsa.whole_revolution_record`), so that
@@ -703,19 +765,19 @@ def whole_revolutions(record: dict[str, Any], shaft_frequency_hz: float) -> None
     remark at the end of ch. 5); where the sample rate allows no such record, whole
     revolutions to within half a sample.
     """
-    if not record.get("whole_revolutions", False):
-        return
+    if not record.whole_revolutions:
+        return record.duration_s
     from gearcrack.tsa import whole_revolution_record  # noqa: PLC0415
 
-    args = (record["duration_s"], shaft_frequency_hz, record["sample_rate_hz"])
+    args = (record.duration_s, shaft_frequency_hz, record.sample_rate_hz)
     try:
         samples, _ = whole_revolution_record(*args)
     except ValueError:
         # fs / f1 admits no exact record this short: whole revolutions to half a sample.
         samples, _ = whole_revolution_record(*args, exact=False)
-    record["duration_s"] = samples / record["sample_rate_hz"]
+    return samples / record.sample_rate_hz
 
 
-def shaft_frequency(gearbox: dict[str, Any]) -> float:
+def shaft_frequency(gearbox: Mapping[str, Any]) -> float:
     """Input shaft frequency f_1 [Hz]."""
     return float(gearbox["operation"]["input_speed_hz"])

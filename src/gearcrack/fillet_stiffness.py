@@ -1,6 +1,6 @@
 """Mesh stiffness of the real tooth profile on a flexible gear body (``fillet_foundation``).
 
-Beyond the thesis (NOTES item 13).  The potential energy method of the thesis (Yang & Lin
+Beyond the thesis (modelling note 13).  The potential energy method of the thesis (Yang & Lin
 1987, Tian 2004) applied to the rack-generated tooth of :mod:`gearcrack.profile`, as Ma et al.
 (2014, *Eng. Fail. Anal.* 44, 179) do with the transition curve:
 

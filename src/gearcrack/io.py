@@ -1,19 +1,17 @@
-"""Writing results: CF-style attributes, provenance, deterministic files written atomically.
+"""Writing results: deterministic files (NetCDF, PNG, CSV, Markdown) written atomically.
 
 Every output is written to a temporary file beside it (``NAME.tmp.PID``) and renamed into
 place when complete, so a crash or ``kill -9`` never leaves a partial file at an output's path;
-:func:`remove_stale_temporaries` deletes what a killed process left behind.
+:func:`remove_stale_temporaries` deletes what a killed process left behind.  The provenance
+attributes of a file come from :meth:`gearcrack.settings.StageSettings.provenance`.
 """
 
 from __future__ import annotations
 
 import csv
-import hashlib
-import json
 import logging
 import os
 import re
-import subprocess
 import sys
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
@@ -21,8 +19,6 @@ from pathlib import Path
 from typing import Any
 
 import xarray as xr
-
-from gearcrack import __version__
 
 
 def rule_log(path: str | Path, name: str) -> logging.Logger:
@@ -45,36 +41,6 @@ def rule_log(path: str | Path, name: str) -> logging.Logger:
     return logging.getLogger(name)
 
 
-def config_hash(settings: Any) -> str:
-    """SHA-256 of the settings as canonical JSON: equal settings give equal hashes."""
-    canonical = json.dumps(settings, sort_keys=True, separators=(",", ":"), default=str)
-    return hashlib.sha256(canonical.encode()).hexdigest()
-
-
-def git_commit() -> str:
-    """The commit of the working tree the code runs from, or ``unknown`` outside git."""
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True
-        )
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-    return out.stdout.strip()
-
-
-def provenance(settings: Any, study: str) -> dict[str, str]:
-    """Global attributes recording what produced a file (never a wall-clock time)."""
-    return {
-        "study": study,
-        "gearcrack_version": __version__,
-        "git_commit": git_commit(),
-        "config_sha256": config_hash(settings),
-        "Conventions": "CF-1.10",
-    }
-
-
-#: A temporary file of this module: the output's name, ``.tmp.`` and the writer's process id.
 _TEMPORARY = re.compile(r"^(?P<name>.+)\.tmp\.(?P<pid>\d+)$")
 
 
@@ -207,6 +173,11 @@ def write_rows_csv(
         writer.writeheader()
         for row in rows:
             writer.writerow({key: _csv_cell(row[key]) for key in fields})
+
+
+def write_lines(lines: Sequence[str], path: str | Path) -> None:
+    """Write text lines (a Markdown table, say) to ``path`` atomically, each ended by a newline."""
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def _csv_cell(value: Any) -> Any:

@@ -27,7 +27,7 @@ def natural_frequencies(model: GearboxModel, mesh_stiffness: float) -> np.ndarra
     """Undamped natural frequencies of eqs 4.1-4.6 at a constant mesh stiffness [Hz].
 
     sqrt(eig(M^-1 K)) / 2 pi with K = bearings and couplings + k_t g g^T, the mesh coupled as
-    Newton's third law has it (symmetric K: real frequencies; the printed sign of NOTES item 14
+    Newton's third law has it (symmetric K: real frequencies; the printed sign of modelling note 14
     makes K non-symmetric and pairs two modes into a complex pair); the rigid-body rotation
     (0 Hz) is left out.
     """

@@ -1,10 +1,10 @@
-"""The workflow's stages as functions of settings dictionaries, without Snakemake.
+"""The workflow's stages as functions of typed settings, without Snakemake.
 
 Each function computes what one workflow job writes (before the provenance attributes): the
 rules' scripts and the sweep jobs, which run a whole study's data stages in one process, call
-the same code.  The settings are the schema-validated sections of a study (``crack``,
-``stiffness``, ``fourier``, ``dynamics``, ``record``, ``analysis``) and the gearbox file's
-content.
+the same code.  The settings are the sections of a study (:mod:`gearcrack.settings`:
+``crack``, ``stiffness``, ``fourier``, ``dynamics``, ``record``, ``analysis``) and the gearbox
+file's content.
 """
 
 from __future__ import annotations
@@ -17,6 +17,14 @@ from typing import Any
 import xarray as xr
 
 from gearcrack import analysis, config, stiffness_models
+from gearcrack.settings import (
+    AnalysisSettings,
+    CrackSettings,
+    DynamicsSettings,
+    FourierSettings,
+    RecordSettings,
+    StiffnessSettings,
+)
 from gearcrack.simulation import simulate_levels
 from gearcrack.stiffness import stiffness_dataset
 
@@ -34,7 +42,7 @@ FIT_VARIABLES = [
 
 
 def stiffness_stage(
-    gearbox: Mapping[str, Any], crack: Mapping[str, Any], stiffness: Mapping[str, Any]
+    gearbox: Mapping[str, Any], crack: CrackSettings, stiffness: StiffnessSettings
 ) -> xr.Dataset:
     """Stage 1, ``stiffness.nc``: k_t of every crack level and of the sample cracks (ch. 3).
 
@@ -42,13 +50,13 @@ def stiffness_stage(
     (:mod:`gearcrack.stiffness_models`); crack levels are percent of that model's full crack.
     """
     pair = config.gear_pair(gearbox)
-    model = stiffness_models.model_name(stiffness)
-    angle = math.radians(crack["angle_deg"])
+    model = stiffness.model
+    angle = math.radians(crack.angle_deg)
     q1_max = stiffness_models.q1_max(pair, gearbox, model, angle)
     levels = config.crack_grid(pair, crack, q1_max)
     samples = [
         config.crack_from_length(pair, q1 if q2 == 0 else q1_max + q2, angle, q1_max)
-        for q1, q2 in crack["sample_cracks_m"]
+        for q1, q2 in crack.sample_cracks_m
     ]
     log.info(
         "stiffness model %s; gear pair %d/%d teeth, contact ratio %.4f, q1_max %.4f mm; "
@@ -62,7 +70,7 @@ def stiffness_stage(
         levels[0].percent,
         levels[-1].percent,
         len(samples),
-        crack["cracked_tooth"],
+        crack.cracked_tooth,
     )
     dataset = stiffness_dataset(
         pair,
@@ -70,10 +78,10 @@ def stiffness_stage(
         [level.percent for level in levels],
         [level.crack for level in levels],
         samples,
-        samples_per_mesh=stiffness["samples_per_mesh"],
-        cracked_tooth=crack["cracked_tooth"],
-        nodes=stiffness["quadrature_nodes"],
-        min_section_fraction=stiffness["min_section_fraction"],
+        samples_per_mesh=stiffness.samples_per_mesh,
+        cracked_tooth=crack.cracked_tooth,
+        nodes=stiffness.quadrature_nodes,
+        min_section_fraction=stiffness.min_section_fraction,
         model=None if model == "thesis" else stiffness_models.fillet_model(pair, gearbox),
     )
     k_t = dataset["mesh_stiffness"]
@@ -91,9 +99,9 @@ def stiffness_stage(
 
 def simulate_stage(
     gearbox: Mapping[str, Any],
-    dynamics: Mapping[str, Any],
-    fourier: Mapping[str, Any],
-    record: Mapping[str, Any],
+    dynamics: DynamicsSettings,
+    fourier: FourierSettings,
+    record: RecordSettings,
     stiffness: xr.Dataset,
     crack_ids: Sequence[str],
 ) -> xr.Dataset:
@@ -113,10 +121,10 @@ def simulate_stage(
         len(rows),
         percent[0],
         percent[-1],
-        dynamics["method"],
-        dynamics["stiffness_model"],
-        dynamics["mesh_force_sign"],
-        dynamics["torque"],
+        dynamics.method,
+        dynamics.stiffness_model,
+        dynamics.mesh_force_sign,
+        dynamics.torque,
     )
     levels = simulate_levels(
         model,
@@ -175,17 +183,16 @@ def fits_part(chunk: xr.Dataset, stiffness: xr.Dataset) -> xr.Dataset:
 
 
 def indicator_stage(
-    signals: xr.Dataset, analysis_settings: Mapping[str, Any]
+    signals: xr.Dataset, settings: AnalysisSettings
 ) -> tuple[xr.Dataset, xr.Dataset, list[dict[str, Any]]]:
     """Stage 4 (ch. 5): residual signals, indicators and the earliest-detection table rows."""
-    settings = analysis.resolve_settings(analysis_settings)
     residuals = analysis.residual_signals(signals, settings)
     indicators = analysis.indicator_dataset(signals, residuals, settings)
     return residuals, indicators, analysis.detection_table(indicators, settings)
 
 
 def modes_stage(
-    gearbox: Mapping[str, Any], dynamics: Mapping[str, Any], stiffness: xr.Dataset
+    gearbox: Mapping[str, Any], dynamics: DynamicsSettings, stiffness: xr.Dataset
 ) -> xr.Dataset:
     """Underdamped modes of the 6-DOF model at the healthy gear's mean mesh stiffness.
 

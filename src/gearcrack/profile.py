@@ -1,6 +1,6 @@
 """The real tooth profile of a rack-generated spur gear: involute and trochoidal root fillet.
 
-Beyond the thesis, whose tooth is an involute standing on the base circle (NOTES item 13).  A
+Beyond the thesis, whose tooth is an involute standing on the base circle (modelling note 13).  A
 gear cut by the standard basic rack (ISO 53: addendum of the rack = dedendum of the gear
 ``h_f m``, tip radius ``rho_f m``, no profile shift) has the involute from the *form radius*,
 where the rack's straight flank meets its tip round, up to the tip, and below it the root

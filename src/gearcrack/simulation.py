@@ -24,6 +24,7 @@ from gearcrack.dynamics import (
     simulate_absolute_bdf,
     simulate_ivp,
 )
+from gearcrack.settings import DynamicsSettings, FourierSettings, RecordSettings
 
 _log = logging.getLogger(__name__)
 
@@ -44,26 +45,26 @@ def fit_stiffness(
     healthy: bool,
     mesh_frequency: float,
     shaft_frequency: float,
-    settings: dict[str, Any],
+    settings: FourierSettings,
 ):
     """The Fourier model of one level: eq 4.8 for the healthy gear, eq 4.9 otherwise.
 
     Returns the fitted series and a Dataset of its coefficients and relative RMS errors.
     """
     t = theta / (2 * np.pi * shaft_frequency)
-    mesh_only = fourier.fit_mesh_series(t, stiffness, mesh_frequency, settings["mesh_harmonics"])
+    mesh_only = fourier.fit_mesh_series(t, stiffness, mesh_frequency, settings.mesh_harmonics)
     product, report = fourier.fit_product_series(
         t,
         stiffness,
         mesh_frequency,
         shaft_frequency,
-        settings["mesh_harmonics"],
-        settings["shaft_harmonics"],
-        max_sweeps=settings["max_sweeps"],
-        tolerance=settings["tolerance"],
+        settings.mesh_harmonics,
+        settings.shaft_harmonics,
+        max_sweeps=settings.max_sweeps,
+        tolerance=settings.tolerance,
     )
     used = mesh_only if healthy else product
-    r = settings["mesh_harmonics"]
+    r = settings.mesh_harmonics
     data = xr.Dataset(
         {
             "mesh_coefficients_eq48": (
@@ -97,22 +98,27 @@ def fit_stiffness(
                 {"units": "1", "long_name": "alternating least squares sweeps"},
             ),
         },
-        coords={
-            "mesh_term": (
-                "mesh_term",
-                [f"a{i}" for i in range(r + 1)] + [f"b{i}" for i in range(1, r + 1)],
-                {"long_name": "mesh-harmonic term of eqs 4.8-4.9: a0, a_r (cos), b_r (sin)"},
-            ),
-            "shaft_term": (
-                "shaft_term",
-                [f"c{i}" for i in range(1, settings["shaft_harmonics"] + 1)]
-                + [f"d{i}" for i in range(1, settings["shaft_harmonics"] + 1)],
-                {"long_name": "shaft-harmonic term of eq 4.9: c_l (cos), d_l (sin)"},
-            ),
-        },
+        coords=_term_labels(r, settings.shaft_harmonics),
         attrs={"form_used": "eq 4.8" if healthy else "eq 4.9"},
     )
     return used, data
+
+
+def _term_labels(mesh_harmonics: int, shaft_harmonics: int) -> dict[str, tuple]:
+    """Coordinates naming the Fourier coefficients: a0, a_r, b_r and c_l, d_l."""
+    mesh, shaft = range(1, mesh_harmonics + 1), range(1, shaft_harmonics + 1)
+    return {
+        "mesh_term": (
+            "mesh_term",
+            ["a0"] + [f"a{i}" for i in mesh] + [f"b{i}" for i in mesh],
+            {"long_name": "mesh-harmonic term of eqs 4.8-4.9: a0, a_r (cos), b_r (sin)"},
+        ),
+        "shaft_term": (
+            "shaft_term",
+            [f"c{i}" for i in shaft] + [f"d{i}" for i in shaft],
+            {"long_name": "shaft-harmonic term of eq 4.9: c_l (cos), d_l (sin)"},
+        ),
+    }
 
 
 def simulate_level(
@@ -123,9 +129,9 @@ def simulate_level(
     healthy: bool,
     n_pinion: int,
     shaft_frequency: float,
-    dynamics: dict[str, Any],
-    fourier_settings: dict[str, Any],
-    record: dict[str, Any],
+    dynamics: DynamicsSettings,
+    fourier_settings: FourierSettings,
+    record: RecordSettings,
 ) -> xr.Dataset:
     """Simulate one crack level and return its signals (one crack level of ``signals.nc``)."""
     (signals,) = simulate_levels(
@@ -150,9 +156,9 @@ def simulate_levels(
     healthy: list[bool],
     n_pinion: int,
     shaft_frequency: float,
-    dynamics: dict[str, Any],
-    fourier_settings: dict[str, Any],
-    record: dict[str, Any],
+    dynamics: DynamicsSettings,
+    fourier_settings: FourierSettings,
+    record: RecordSettings,
 ) -> list[xr.Dataset]:
     """:func:`simulate_level` for several crack levels of one gearbox (a workflow chunk).
 
@@ -171,25 +177,25 @@ def simulate_levels(
             shaft_frequency=shaft_frequency,
             settings=fourier_settings,
         )
-        if dynamics["stiffness_model"] == "fourier":
+        if dynamics.stiffness_model == "fourier":
             models.append(fourier.TrigSeries.from_series(series, shaft_frequency))
         else:
             models.append(PeriodicStiffness(theta, stiffness, shaft_frequency))
         fits.append(fit_data)
     _log.info("fitted k_t of %d levels in %.1f s", len(fits), time.perf_counter() - start)
     start = time.perf_counter()
-    sample_rate = record["sample_rate_hz"]
-    samples = round(record["duration_s"] * sample_rate)
-    if dynamics["method"] == "bdf_absolute":
+    sample_rate = record.sample_rate_hz
+    samples = round(record.duration_s * sample_rate)
+    if dynamics.method == "bdf_absolute":
         results, system = simulate_absolute_bdf(
             model,
             models,
             sample_rate=sample_rate,
             samples=samples,
             shaft_frequency=shaft_frequency,
-            rtol=dynamics["rtol"],
-            atol=dynamics["atol"],
-            settling_time=dynamics["settling_time_s"],
+            rtol=dynamics.rtol,
+            atol=dynamics.atol,
+            settling_time=dynamics.settling_time_s,
         )
     else:
         system = linear_system(model)
@@ -197,7 +203,7 @@ def simulate_levels(
     _log.info(
         "solved %d levels (%s, %d samples each) in %.1f s",
         len(results),
-        dynamics["method"],
+        dynamics.method,
         samples,
         time.perf_counter() - start,
     )
@@ -207,10 +213,10 @@ def simulate_levels(
         "mesh_frequency": mesh_frequency,
         "shaft_frequency": shaft_frequency,
         "sample_rate": sample_rate,
-        "stiffness_model": dynamics["stiffness_model"],
+        "stiffness_model": dynamics.stiffness_model,
         "mesh_force_sign": model.mesh_force_sign,
         "torque": model.torque,
-        "method": dynamics["method"],
+        "method": dynamics.method,
     }
     return [
         _signals(model, system, result, k_of_t, attrs).merge(fit_data, combine_attrs="no_conflicts")
@@ -218,27 +224,17 @@ def simulate_levels(
     ]
 
 
-def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: dict[str, Any]):
+def _solve(system, k_of_t, sample_rate: float, samples: int, dynamics: DynamicsSettings):
     """One level's response by the periodic-state integrator or by scipy's BDF."""
-    if dynamics["method"] == "bdf":
-        return simulate_ivp(
-            system,
-            k_of_t,
-            sample_rate=sample_rate,
-            samples=samples,
-            settling_time=dynamics["settling_time_s"],
-            rtol=dynamics["rtol"],
-            atol=dynamics["atol"],
-        )
-    return simulate(
-        system,
-        k_of_t,
-        sample_rate=sample_rate,
-        samples=samples,
-        steps_per_sample=dynamics["steps_per_sample"],
-        method=dynamics["method"],
-        settling_time=dynamics["settling_time_s"],
-    )
+    common = {
+        "sample_rate": sample_rate,
+        "samples": samples,
+        "settling_time": dynamics.settling_time_s,
+    }
+    if dynamics.method == "bdf":
+        return simulate_ivp(system, k_of_t, **common, rtol=dynamics.rtol, atol=dynamics.atol)
+    steps = dynamics.steps_per_sample
+    return simulate(system, k_of_t, **common, steps_per_sample=steps, method=dynamics.method)
 
 
 def accelerations(system, states: np.ndarray, stiffness: np.ndarray) -> np.ndarray:

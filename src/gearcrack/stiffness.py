@@ -481,28 +481,45 @@ def stiffness_dataset(
                 {"units": "1", "long_name": "crack case of the sample crack"},
             ),
         },
-        attrs={
-            "title": "time-varying mesh stiffness (potential energy method, thesis ch. 3)",
-            "contact_ratio": pair.contact_ratio,
-            **model_attrs,
-            "crack_angle": angle,
-            "double_pair_angle": pair.double_pair_angle,
-            "single_pair_angle": pair.single_pair_angle,
-            "mesh_angle": pair.mesh_angle,
-            "cracked_tooth": cracked_tooth,
-            "cracked_tooth_mesh_start": cracked_tooth * pair.mesh_angle,
-            "pinion_teeth": pair.n_pinion,
-            "gear_teeth": pair.n_gear,
-            "module": pair.module,
-            "pressure_angle": pair.pressure_angle,
-            "base_radius_pinion": pair.base_radius_pinion,
-            "base_radius_gear": pair.base_radius_gear,
-            "outside_radius_pinion": pair.outside_radius_pinion,
-            "alpha2_pinion": pair.alpha2_pinion,
-            "alpha1_start": pair.alpha1_start,
-            "alpha1_end": pair.alpha1_end,
-            "hertz_stiffness": hertz_stiffness(pair),
-            "min_section_fraction": min_section_fraction,
-            "quadrature_nodes": nodes,
-        },
+        attrs=_geometry_attributes(
+            pair, angle, cracked_tooth, nodes, min_section_fraction, model_attrs
+        ),
     )
+
+
+def _geometry_attributes(
+    pair: GearPair,
+    angle: float,
+    cracked_tooth: int,
+    nodes: int,
+    min_section_fraction: float,
+    model_attrs: dict[str, float | str],
+) -> dict[str, float | int | str]:
+    """The global attributes of ``stiffness.nc``: the geometry the later stages need [SI].
+
+    ``model_attrs`` are the stiffness model's own (its name, q1_max, the crack's boundaries).
+    """
+    return {
+        "title": "time-varying mesh stiffness (potential energy method, thesis ch. 3)",
+        "contact_ratio": pair.contact_ratio,
+        **model_attrs,
+        "crack_angle": angle,
+        "double_pair_angle": pair.double_pair_angle,
+        "single_pair_angle": pair.single_pair_angle,
+        "mesh_angle": pair.mesh_angle,
+        "cracked_tooth": cracked_tooth,
+        "cracked_tooth_mesh_start": cracked_tooth * pair.mesh_angle,
+        "pinion_teeth": pair.n_pinion,
+        "gear_teeth": pair.n_gear,
+        "module": pair.module,
+        "pressure_angle": pair.pressure_angle,
+        "base_radius_pinion": pair.base_radius_pinion,
+        "base_radius_gear": pair.base_radius_gear,
+        "outside_radius_pinion": pair.outside_radius_pinion,
+        "alpha2_pinion": pair.alpha2_pinion,
+        "alpha1_start": pair.alpha1_start,
+        "alpha1_end": pair.alpha1_end,
+        "hertz_stiffness": hertz_stiffness(pair),
+        "min_section_fraction": min_section_fraction,
+        "quadrature_nodes": nodes,
+    }

@@ -15,15 +15,9 @@ from gearcrack.geometry import GearPair
 from gearcrack.stiffness import Crack, mesh_stiffness
 
 MODELS = ("thesis", "fillet_foundation")
-DEFAULT_MODEL = "fillet_foundation"
 
 #: The gear pair of the thesis (Table 3.1): teeth, module [m], pressure angle [deg], face [m].
 THESIS_PAIR = (19, 48, 0.0254 / 8, 20.0, 0.016)
-
-
-def model_name(stiffness_settings: dict[str, Any]) -> str:
-    """The study's stiffness model, ``fillet_foundation`` when the settings do not say."""
-    return stiffness_settings.get("model", DEFAULT_MODEL)
 
 
 def fillet_model(pair: GearPair, gearbox: dict[str, Any]) -> fillet_stiffness.FilletModel:

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearcrack.io import config_hash
+from gearcrack.settings import settings_hash
 
 #: Settings that lay out jobs and change no number: left out of a point's id.
 JOB_LAYOUT_KEYS = (("dynamics", "levels_per_job"),)
@@ -97,10 +97,16 @@ def sweep_axes(name: str, sweep: Mapping[str, Any]) -> list[Axis]:
         axes.append(Axis(dimension_name(keys[0]), keys, tuple(tuple(zipped[k]) for k in keys)))
     if not axes:
         raise SweepError(f"{where}: give at least one axis in grid or zip")
+    _check_axes(where, axes, sweep.get("overrides", {}))
+    return [_sorted_axis(axis) for axis in axes]
+
+
+def _check_axes(where: str, axes: Sequence[Axis], overrides: Mapping[str, Any]) -> None:
+    """Raise :class:`SweepError`: a key given twice, a shared name, a missing or repeated value."""
     seen: dict[str, str] = {}
     for axis in axes:
         for key in axis.keys:
-            if key in seen or key in sweep.get("overrides", {}):
+            if key in seen or key in overrides:
                 raise SweepError(f"{where}: {key} is given twice (grid, zip, overrides)")
             seen[key] = axis.name
     names = [axis.name for axis in axes]
@@ -116,7 +122,6 @@ def sweep_axes(name: str, sweep: Mapping[str, Any]) -> list[Axis]:
                 raise SweepError(f"{where}: {key}: an axis needs at least one value")
             if len({_canonical(v) for v in values}) < len(values):
                 raise SweepError(f"{where}: {key}: repeated value in {list(values)}")
-    return [_sorted_axis(axis) for axis in axes]
 
 
 def _sorted_axis(axis: Axis) -> Axis:
@@ -203,7 +208,7 @@ def point_id(settings: Mapping[str, Any], gearbox: Mapping[str, Any]) -> str:
         hashed.get(section, {}).pop(key, None)
     hashed.pop("gearbox", None)  # the file's name; its content is hashed below
     content = {k: v for k, v in gearbox.items() if k != "description"}
-    return "p" + config_hash({"settings": hashed, "gearbox": content})[:12]
+    return "p" + settings_hash({"settings": hashed, "gearbox": content})[:12]
 
 
 def expand_sweep(
@@ -278,7 +283,7 @@ def _cell(value: Any) -> Any:
 
 
 def _canonical(value: Any) -> str:
-    return config_hash(value)
+    return settings_hash(value)
 
 
 def axis_coordinates(axes: Sequence[Axis]) -> dict[str, tuple[str, np.ndarray, dict]]:

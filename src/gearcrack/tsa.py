@@ -44,7 +44,9 @@ import math
 from typing import Literal, NamedTuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
+
+from gearcrack._checks import FloatArray, IntArray, as_signal, count, positive
 
 __all__ = [
     "TimeSynchronousAverage",
@@ -59,8 +61,6 @@ __all__ = [
     "whole_revolution_record",
 ]
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.intp]
 Method = Literal["fourier", "cubic", "linear"]
 
 _METHODS = ("fourier", "cubic", "linear")
@@ -92,29 +92,6 @@ class WholeRevolutionRecord(NamedTuple):
 
 
 # --- helpers ---------------------------------------------------------------------------------
-def _as_signal(x: ArrayLike, name: str) -> FloatArray:
-    arr = np.asarray(x)
-    if np.iscomplexobj(arr):
-        raise ValueError(f"{name} must be real-valued, got dtype {arr.dtype}")
-    arr = arr.astype(np.float64, copy=False)
-    if arr.ndim == 0 or arr.shape[-1] < 2:
-        raise ValueError(f"{name} must have >= 2 samples on its last axis, got shape {arr.shape}")
-    return arr
-
-
-def _count(value: int, name: str, minimum: int = 0) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
-
-
-def _positive(value: float, name: str) -> float:
-    out = float(value)
-    if not (math.isfinite(out) and out > 0):
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    return out
-
-
 def _fourier_resample(x: FloatArray, n_out: int, spectrum: np.ndarray | None = None) -> FloatArray:
     """Samples of the trigonometric interpolant of the periodic record ``x`` at ``n_out`` points.
 
@@ -199,9 +176,9 @@ def nominal_shaft_angle(
     numpy.ndarray of float64
         Unwrapped shaft angle of every sample.
     """
-    n = _count(n_samples, "n_samples", 1)
-    fs = _positive(sample_rate, "sample_rate")
-    f1 = _positive(shaft_frequency, "shaft_frequency")
+    n = count(n_samples, "n_samples", 1)
+    fs = positive(sample_rate, "sample_rate")
+    f1 = positive(shaft_frequency, "shaft_frequency")
     return float(phase) + 2 * np.pi * f1 * np.arange(n) / fs
 
 
@@ -240,9 +217,9 @@ def whole_revolution_record(
         If no whole revolution fits in ``duration`` (with ``exact``: none with an integer
         number of samples).
     """
-    t = _positive(duration, "duration")
-    f1 = _positive(shaft_frequency, "shaft_frequency")
-    fs = _positive(sample_rate, "sample_rate")
+    t = positive(duration, "duration")
+    f1 = positive(shaft_frequency, "shaft_frequency")
+    fs = positive(sample_rate, "sample_rate")
     # Slack so that a duration of exactly R / f1 is not lost to round-off.
     r_max = math.floor(t * f1 * (1 + 1e-12))
     per_rev = fs / f1
@@ -269,8 +246,8 @@ def time_synchronous_average(
     shaft_angle: ArrayLike,
     *,
     samples_per_revolution: int,
+    method: Method,
     revolutions: int | None = None,
-    method: Method = "fourier",
     spectrum: ArrayLike | None = None,
 ) -> TimeSynchronousAverage:
     """Time synchronous average over whole shaft revolutions (Braun 1975; McFadden 1987).
@@ -281,7 +258,7 @@ def time_synchronous_average(
 
     Resampling (``method``; McFadden 1989 compares such interpolators):
 
-    * ``"fourier"`` (default): band-limited (trigonometric) interpolation.  The record must be
+    * ``"fourier"``: band-limited (trigonometric) interpolation.  The record must be
       sampled at equally spaced angles (constant speed) and span a whole number ``R`` of
       revolutions (``n dtheta = 2 pi R``; see :func:`whole_revolution_record`); it is then one
       period of a periodic function whose Fourier series is evaluated on the grid.  Synchronous
@@ -327,37 +304,20 @@ def time_synchronous_average(
         revolutions available, or (``"fourier"``) the angles are not equally spaced or do not
         span a whole number of revolutions.
     """
-    x = _as_signal(signal, "signal")
+    x = as_signal(signal, "signal")
     n = x.shape[-1]
     theta = _shaft_angle(shaft_angle, n)
-    m = _count(samples_per_revolution, "samples_per_revolution", 2)
+    m = count(samples_per_revolution, "samples_per_revolution", 2)
     if method not in _METHODS:
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     if spectrum is not None:
-        if method != "fourier":
-            raise ValueError("spectrum is only used with method='fourier'")
-        spectrum = np.asarray(spectrum)
-        if spectrum.shape != (*x.shape[:-1], n // 2 + 1):
-            raise ValueError(
-                f"spectrum must be the rfft of signal, shape {(*x.shape[:-1], n // 2 + 1)}, got "
-                f"{spectrum.shape}"
-            )
+        spectrum = _check_spectrum(spectrum, method, x.shape)
     grid = theta[0] + 2 * np.pi * np.arange(m) / m
-    if method == "fourier":
-        available = _whole_revolutions_uniform(theta)
-    else:
-        span = (theta[-1] - theta[0]) / (2 * np.pi)
-        available = math.floor(span - (m - 1) / m + _GRID_SLACK) + 1
-        if available < 1:
-            raise ValueError(
-                f"the record spans {span:.4f} shaft revolutions, less than one whole "
-                f"revolution on a grid of {m} angles; time synchronous averaging needs at "
-                "least one"
-            )
+    available = _available_revolutions(theta, m, method)
     if revolutions is None:
         used = available
     else:
-        used = _count(revolutions, "revolutions", 1)
+        used = count(revolutions, "revolutions", 1)
         if used > available:
             raise ValueError(
                 f"revolutions={used} exceeds the {available} whole revolutions in the record"
@@ -378,6 +338,33 @@ def time_synchronous_average(
             resampled = x[..., i] * (1 - w) + x[..., i + 1] * w
     average = resampled.reshape(*x.shape[:-1], used, m).mean(axis=-2)
     return TimeSynchronousAverage(np.asarray(average, dtype=np.float64), grid)
+
+
+def _check_spectrum(spectrum: ArrayLike, method: str, shape: tuple[int, ...]) -> np.ndarray:
+    """``spectrum`` as an array, checked to be the ``rfft`` of records of ``shape``."""
+    if method != "fourier":
+        raise ValueError("spectrum is only used with method='fourier'")
+    spectrum = np.asarray(spectrum)
+    expected = (*shape[:-1], shape[-1] // 2 + 1)
+    if spectrum.shape != expected:
+        raise ValueError(
+            f"spectrum must be the rfft of signal, shape {expected}, got {spectrum.shape}"
+        )
+    return spectrum
+
+
+def _available_revolutions(theta: FloatArray, m: int, method: str) -> int:
+    """Whole revolutions of the record on a grid of ``m`` angles (Fourier: exactly whole)."""
+    if method == "fourier":
+        return _whole_revolutions_uniform(theta)
+    span = (theta[-1] - theta[0]) / (2 * np.pi)
+    available = math.floor(span - (m - 1) / m + _GRID_SLACK) + 1
+    if available < 1:
+        raise ValueError(
+            f"the record spans {span:.4f} shaft revolutions, less than one whole "
+            f"revolution on a grid of {m} angles; time synchronous averaging needs at least one"
+        )
+    return available
 
 
 def synchronous_component(signal: ArrayLike, shaft_angle: ArrayLike) -> FloatArray:
@@ -406,7 +393,7 @@ def synchronous_component(signal: ArrayLike, shaft_angle: ArrayLike) -> FloatArr
     ValueError
         If the record is not uniformly sampled over a whole number of revolutions.
     """
-    x = _as_signal(signal, "signal")
+    x = as_signal(signal, "signal")
     n = x.shape[-1]
     revs = _whole_revolutions_uniform(_shaft_angle(shaft_angle, n))
     spectrum = np.fft.rfft(x, axis=-1)
@@ -439,9 +426,9 @@ def removed_orders(
     numpy.ndarray of intp
         Sorted, unique orders.
     """
-    nm = _count(n_mesh_harmonics, "n_mesh_harmonics")
-    ns = _count(n_shaft_orders, "n_shaft_orders")
-    z = _count(teeth, "teeth", 2)
+    nm = count(n_mesh_harmonics, "n_mesh_harmonics")
+    ns = count(n_shaft_orders, "n_shaft_orders")
+    z = count(teeth, "teeth", 2)
     mesh = z * np.arange(1, nm + 1)
     parts = [np.array([0]), np.arange(1, ns + 1), mesh]
     if sidebands:
@@ -451,7 +438,7 @@ def removed_orders(
 
 def _remove_orders(tsa: ArrayLike, *orders: IntArray) -> list[FloatArray]:
     """``tsa`` without each set of ``orders``, all from one FFT."""
-    x = _as_signal(tsa, "tsa")
+    x = as_signal(tsa, "tsa")
     m = x.shape[-1]
     for o in orders:
         if o.size and o.max() > m // 2:
@@ -517,24 +504,14 @@ def tsa_difference(
 
     Parameters
     ----------
-    tsa
-        Averaged revolution(s), angle on the last axis.
-    n_mesh_harmonics
-        Highest removed mesh harmonic ``k``.
-    n_shaft_orders
-        Highest removed shaft order.
-    teeth
-        Teeth of the gear on the averaged shaft.
+    tsa, n_mesh_harmonics, n_shaft_orders, teeth
+        As :func:`tsa_residual`.
 
     Returns
     -------
     numpy.ndarray of float64
-        Difference signal, same shape as ``tsa``, zero mean.
-
-    Raises
-    ------
-    ValueError
-        If a removed order exceeds the highest order ``M // 2`` of the revolution.
+        Difference signal, same shape as ``tsa``, zero mean (a ValueError as
+        :func:`tsa_residual`).
     """
     orders = removed_orders(n_mesh_harmonics, n_shaft_orders, teeth, sidebands=True)
     return _remove_orders(tsa, orders)[0]
@@ -545,26 +522,8 @@ def tsa_residual_and_difference(
 ) -> tuple[FloatArray, FloatArray]:
     """:func:`tsa_residual` and :func:`tsa_difference` of the same revolution(s), from one FFT.
 
-    Parameters
-    ----------
-    tsa
-        Averaged revolution(s), angle on the last axis.
-    n_mesh_harmonics
-        Highest removed mesh harmonic ``k``.
-    n_shaft_orders
-        Highest removed shaft order.
-    teeth
-        Teeth of the gear on the averaged shaft.
-
-    Returns
-    -------
-    residual, difference : numpy.ndarray of float64
-        Equal to ``tsa_residual(tsa, ...)`` and ``tsa_difference(tsa, ...)``.
-
-    Raises
-    ------
-    ValueError
-        If a removed order exceeds the highest order ``M // 2`` of the revolution.
+    The arguments and errors are those of :func:`tsa_residual`; the results equal
+    ``tsa_residual(tsa, ...)`` and ``tsa_difference(tsa, ...)``.
     """
     residual, difference = _remove_orders(
         tsa,

@@ -10,6 +10,7 @@ solver artefacts.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +20,7 @@ import numpy as np
 import xarray as xr
 
 from gearcrack import analysis, io
+from gearcrack.settings import AnalysisSettings
 
 
 @dataclass(frozen=True)
@@ -351,18 +353,23 @@ def study_results(
     stiffness: xr.Dataset,
     signals: xr.Dataset,
     indicators: xr.Dataset,
-    settings: Mapping[str, Any],
+    indicators_thesis_variant: xr.Dataset,
+    settings: AnalysisSettings,
 ) -> dict[str, Any]:
-    """What the checks read: the datasets and the detection tables (ours, thesis variant)."""
-    thesis_variant = {**settings, "method1_variant": "thesis"}
-    variant_residuals = analysis.residual_signals(signals, thesis_variant)
-    variant = analysis.indicator_dataset(signals, variant_residuals, thesis_variant)
+    """What the checks read: the stage outputs and their detection tables.
+
+    ``indicators_thesis_variant`` is :func:`gearcrack.analysis.thesis_variant_indicators`
+    (the ``indicators_thesis_variant.nc`` output of the indicators stage).
+    """
+    thesis_variant = dataclasses.replace(settings, method1_variant="thesis")
     return {
         "stiffness": stiffness,
         "signals": signals,
         "indicators": indicators,
         "detection": analysis.detection_table(indicators, settings),
-        "detection_thesis_variant": analysis.detection_table(variant, thesis_variant),
+        "detection_thesis_variant": analysis.detection_table(
+            indicators_thesis_variant, thesis_variant
+        ),
     }
 
 
@@ -441,4 +448,4 @@ def write_markdown(rows: list[dict[str, Any]], path: str | Path, study: str) -> 
         "|" + "---|" * len(columns),
     ]
     lines += ["| " + " | ".join(_cell(row[c]) for c in columns) + " |" for row in rows]
-    io.write_text(path, "\n".join(lines) + "\n")
+    io.write_lines(lines, path)

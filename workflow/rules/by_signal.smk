@@ -6,6 +6,12 @@ wildcard_constraints:
     variable="[A-Za-z0-9_]+",
 
 
+def with_signal_variable(wildcards, sections):
+    """The study's settings with analysis.signal_variable the rule's variable."""
+    sections["analysis"]["signal_variable"] = wildcards.variable
+    return sections
+
+
 rule indicators_by_signal:
     input:
         signals="results/{study}/signals.nc",
@@ -20,10 +26,13 @@ rule indicators_by_signal:
         "results/{study}/benchmarks/by_signal/{variable}.tsv"
     conda:
         "../envs/gearcrack.yaml"
+    threads: 1
+    resources:
+        mem_mb=indicators_mem_mb,
+        runtime=5,
     params:
         study="{study}",
-        settings=stage_settings("indicators"),
-        analysis=by_signal_analysis,
+        settings=study_settings("analysis", replace=with_signal_variable),
     message:
         "Indicators and detection levels of {wildcards.variable}, study {wildcards.study}"
     script:

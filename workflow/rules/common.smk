@@ -1,23 +1,23 @@
-# Configuration: validation before any job runs, per-study settings for params, targets.
+# Configuration: validated once before any job runs; settings reach the jobs through one params
+# factory (study_settings); the studies' targets and job chunks.
+import ast
 import json
 import math
+import shlex
 import sys
 from pathlib import Path
-
-from snakemake.utils import validate
+from types import SimpleNamespace
 
 from gearcrack import config as gc
 from gearcrack import io as gio
+from gearcrack.settings import SECTIONS
 
 # A user's mistake is reported before any job runs: each problem with the file, the key and
-# the reason, no traceback, non-zero exit; gc.load_workflow also fills the schema's defaults.
+# the reason, no traceback, non-zero exit.  The packaged schema fills the defaults; gearbox
+# files are relative to the working directory (where config/ lives).
 try:
-    # Schemas from the workflow's source tree, gearbox files from the working directory.
-    STUDIES, CONFIG_WARNINGS = gc.load_workflow(config, workflow.basedir, workdir=".")
-    validate(config, "../schemas/config.schema.yaml")
-    SWEEPS = gc.load_sweeps(
-        config, ".", Path(workflow.basedir).resolve() / "workflow/schemas", CONFIG_WARNINGS
-    )
+    STUDIES, CONFIG_WARNINGS = gc.load_workflow(config, ".")
+    SWEEPS = gc.load_sweeps(config, ".", CONFIG_WARNINGS)
 except gc.ConfigError as error:
     sys.exit(f"Configuration error:\n{error}")
 # The points of sweeps with outputs: full are studies of their own.
@@ -49,60 +49,48 @@ def all_targets():
         targets += [f"results/{study}/{stage}.nc" for stage in ("stiffness", "signals")]
         targets += [
             f"results/{study}/{name}"
-            for name in ("residuals.nc", "indicators.nc", "detection.csv", "detection.md")
+            for name in (
+                "residuals.nc",
+                "indicators.nc",
+                "indicators_thesis_variant.nc",
+                "detection.csv",
+                "detection.md",
+            )
         ]
         targets += [
             f"results/{study}/{name}"
             for name in ("noise.nc", "noise_detection.csv", "noise_detection.md")
         ]
         targets += [f"results/{study}/figures/{fig}.png" for fig in FIGURES]
-        if STUDIES[study].settings["validation"]["against_thesis"]:
+        if STUDIES[study].settings.validation.against_thesis:
             targets += [f"results/{study}/validation.{ext}" for ext in ("csv", "md")]
         targets += [f"results/{study}/report.{ext}" for ext in ("ipynb", "html")]
         targets += [
             f"results/{study}/by_signal/{variable}/detection.md"
-            for variable in STUDIES[study].settings["also_analyse"]
+            for variable in STUDIES[study].settings.also_analyse
         ]
     return targets
 
 
-# The settings sections each stage's outputs depend on (themselves and upstream): their hash
-# is recorded in the outputs, and as params they make Snakemake rerun exactly the stages
-# downstream of a config edit.
-UPSTREAM = {
-    "stiffness": ("gearbox", "crack", "stiffness"),
-    "simulate": ("gearbox", "crack", "stiffness", "fourier", "dynamics", "record"),
-    "indicators": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-    ),
-    "noise": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-        "noise",
-    ),
-}
+# --- settings as params --------------------------------------------------------------------------
+def study_settings(*sections, replace=None):
+    """A params function: the settings sections the rule's code reads (``sections``) and those
+    of every rule upstream of it, found by following its inputs to the rules that produce them.
 
+    The value is the sections as JSON (gearcrack.settings.StudySettings.sections_json): the job
+    rebuilds typed settings from it and records which sections its outputs depend on and their
+    hashes.  As a param it makes Snakemake rerun a rule when a section it depends on changes.
+    ``replace(wildcards, sections)`` may change the JSON for one rule (by_signal.smk).
+    """
 
-def stage_settings(stage):
-    """A params function: the study's settings sections that ``stage`` depends on."""
+    def record(wildcards):
+        this = next(r for r in workflow.rules if record in r.params)
+        names = set(sections) | upstream_sections(this, dict(wildcards.items()))
+        chosen = STUDIES[wildcards.study].sections_json(names)
+        return chosen if replace is None else replace(wildcards, chosen)
 
-    def sections(wildcards):
-        study = STUDIES[wildcards.study]
-        chosen = {key: study.settings[key] for key in UPSTREAM[stage]}
-        return canonical(chosen | {"gearbox_file": study.gearbox})
-
-    return sections
+    record.sections = sections
+    return record
 
 
 def canonical(settings):
@@ -110,90 +98,46 @@ def canonical(settings):
     return json.loads(json.dumps(settings, sort_keys=True))
 
 
-def gearbox(wildcards):
-    return canonical(STUDIES[wildcards.study].gearbox)
+def upstream_sections(consumer, wildcards):
+    """The settings sections of the rules that produce the inputs of ``consumer`` (and theirs)."""
+    found = set()
+    for path in rule_inputs(consumer, wildcards):
+        for producer in workflow.rules:
+            match = output_match(producer, path)
+            if match is None:
+                continue
+            for param in producer.params:
+                found |= set(getattr(param, "sections", ()))
+            found |= upstream_sections(producer, match)
+    return found
 
 
-def crack_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["crack"])
+def rule_inputs(consumer, wildcards):
+    """The input paths of the rule ``consumer`` for ``wildcards`` (patterns filled, functions
+    called)."""
+    paths = []
+    for item in consumer.input:
+        value = item(SimpleNamespace(**wildcards)) if callable(item) else item
+        value = value.values() if isinstance(value, dict) else value
+        values = [value] if isinstance(value, str) else value
+        paths += [str(v).format_map(wildcards) for v in values]
+    return paths
 
 
-def stiffness_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["stiffness"])
+def output_match(producer, path):
+    """The wildcards with which an output pattern of the rule ``producer`` gives ``path``."""
+    for pattern in producer.output:
+        match = pattern.match(path)  # the pattern's regex, wildcard constraints included
+        if match and match.end() == len(path):
+            return match.groupdict()
+    return None
 
 
-def dynamics_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["dynamics"])
-
-
-def fourier_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["fourier"])
-
-
-def record_settings(wildcards):
-    return canonical(STUDIES[wildcards.study].settings["record"])
-
-
-def analysis_settings(wildcards):
-    """The study's chapter-5 analysis settings (gearcrack.analysis)."""
-    return canonical(STUDIES[wildcards.study].settings["analysis"])
-
-
-def noise_settings(wildcards):
-    """The study's measurement-noise settings (gearcrack.noise_study)."""
-    return canonical(STUDIES[wildcards.study].settings["noise"])
-
-
-def validation_inputs(wildcards):
-    """The study's results and, when it is built too, the companion study's."""
-    inputs = {
-        stage: f"results/{wildcards.study}/{stage}.nc"
-        for stage in ("stiffness", "signals", "indicators")
-    }
-    companion = STUDIES[wildcards.study].settings["validation"].get("companion")
-    if companion in STUDIES:
-        inputs |= {
-            f"companion_{stage}": f"results/{companion}/{stage}.nc"
-            for stage in ("stiffness", "signals", "indicators")
-        }
-    stiffness_companion = stiffness_companion_study(wildcards)
-    if stiffness_companion:
-        base = f"results/{stiffness_companion}"
-        inputs["detection"] = f"results/{wildcards.study}/detection.csv"
-        inputs["fillet_stiffness"] = f"{base}/stiffness.nc"
-        inputs["fillet_detection"] = f"{base}/detection.csv"
-        for variable in STUDIES[stiffness_companion].settings["also_analyse"]:
-            inputs[f"fillet_detection_{variable}"] = f"{base}/by_signal/{variable}/detection.csv"
-    return inputs
-
-
-def stiffness_companion_study(wildcards):
-    """The study with the other stiffness model set beside this one, or an empty string."""
-    name = STUDIES[wildcards.study].settings["validation"].get("stiffness_companion", "")
-    return name if name in STUDIES else ""
-
-
-def by_signal_analysis(wildcards):
-    """The study's analysis settings with another signal variable (rule indicators_by_signal)."""
-    analysis = STUDIES[wildcards.study].settings["analysis"]
-    return canonical(analysis | {"signal_variable": wildcards.variable})
-
-
-def companion_study(wildcards):
-    """Name of the companion study in the validation table, or an empty string."""
-    companion = STUDIES[wildcards.study].settings["validation"].get("companion", "")
-    return companion if companion in STUDIES else ""
-
-
-def companion_analysis(wildcards):
-    companion = companion_study(wildcards)
-    return canonical(STUDIES[companion].settings["analysis"]) if companion else {}
-
-
+# --- simulation chunks ---------------------------------------------------------------------------
 def chunks(study):
     """The study's crack ids in jobs of dynamics.levels_per_job, keyed by chunk name."""
     ids = STUDIES[study].crack_ids
-    size = STUDIES[study].settings["dynamics"]["levels_per_job"]
+    size = STUDIES[study].settings.dynamics.levels_per_job
     return {
         f"{ids[i]}-{ids[min(i + size, len(ids)) - 1]}": ids[i : i + size]
         for i in range(0, len(ids), size)
@@ -210,6 +154,44 @@ def chunk_cracks(wildcards):
     return chunks(wildcards.study)[wildcards.chunk]
 
 
+# --- validation ----------------------------------------------------------------------------------
+def validation_inputs(wildcards):
+    """The study's results and, when it is built too, the companion study's."""
+    stages = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
+    inputs = {stage: f"results/{wildcards.study}/{stage}.nc" for stage in stages}
+    companion = companion_study(wildcards)
+    if companion:
+        inputs |= {f"companion_{stage}": f"results/{companion}/{stage}.nc" for stage in stages}
+    stiffness_companion = stiffness_companion_study(wildcards)
+    if stiffness_companion:
+        base = f"results/{stiffness_companion}"
+        inputs["detection"] = f"results/{wildcards.study}/detection.csv"
+        inputs["fillet_stiffness"] = f"{base}/stiffness.nc"
+        inputs["fillet_detection"] = f"{base}/detection.csv"
+        for variable in STUDIES[stiffness_companion].settings.also_analyse:
+            inputs[f"fillet_detection_{variable}"] = f"{base}/by_signal/{variable}/detection.csv"
+    return inputs
+
+
+def stiffness_companion_study(wildcards):
+    """The study with the other stiffness model set beside this one, or an empty string."""
+    name = STUDIES[wildcards.study].settings.validation.stiffness_companion
+    return name if name in STUDIES else ""
+
+
+def companion_study(wildcards):
+    """Name of the companion study in the validation table, or an empty string."""
+    companion = STUDIES[wildcards.study].settings.validation.companion
+    return companion if companion in STUDIES else ""
+
+
+def companion_settings(wildcards):
+    """The companion study's analysis settings (an empty record without a companion)."""
+    companion = companion_study(wildcards)
+    return STUDIES[companion].sections_json(["analysis"]) if companion else {}
+
+
+# --- figures -------------------------------------------------------------------------------------
 # Figures: the NetCDF stages each figure reads (rule figure in figures.smk).
 FIGURE_DATA = {
     "fig_3_2": ["stiffness"],
@@ -226,7 +208,7 @@ FIGURE_DATA = {
     "fig_5_1": ["indicators"],
     "fig_5_2": ["signals", "residuals", "indicators"],
     "fig_5_3": ["indicators"],
-    "fig_5_4": ["indicators", "residuals"],
+    "fig_5_4": ["indicators", "indicators_thesis_variant"],
     "fig_5_5": ["signals", "residuals"],
     "fig_5_6": ["indicators"],
     "fig_5_7": ["indicators"],
@@ -250,6 +232,97 @@ wildcard_constraints:
 def figure_data(wildcards):
     """The NetCDF files a figure reads, by stage name."""
     return {stage: f"results/{wildcards.study}/{stage}.nc" for stage in FIGURE_DATA[wildcards.fig]}
+
+
+def figure_datasets(wildcards, input):
+    """The figure job's dataset arguments: ``NAME=PATH`` for each NetCDF input, shell-quoted."""
+    return " ".join(shlex.quote(f"{name}={input[name]}") for name in FIGURE_DATA[wildcards.fig])
+
+
+def job_python():
+    """The Python of the figure jobs (a param: a job reruns when its interpreter changes).
+
+    The one that runs Snakemake, as for its script: jobs, or with --use-conda (or a container)
+    the environment's ``python``.  Relative to the working directory when it lies inside it (a
+    .venv), so that moving the whole tree reruns no job.
+    """
+    if getattr(getattr(workflow, "deployment_settings", None), "deployment_method", None):
+        return "python"
+    executable = Path(sys.executable).absolute()
+    if executable.is_relative_to(Path.cwd()):
+        return str(executable.relative_to(Path.cwd()))
+    return str(executable)
+
+
+SOURCES = {}
+
+
+def source_root():
+    """The package sources, src/ of the workflow's tree: relative to the working directory when
+    inside it (so that moving the whole tree reruns no figure), else absolute."""
+    root = (Path(workflow.basedir) / "src").resolve()
+    if root.is_relative_to(Path.cwd().resolve()):
+        return root.relative_to(Path.cwd().resolve())
+    return root
+
+
+SOURCE_ROOT = source_root()
+
+
+def module_sources(module):
+    """The source files of the gearcrack module ``module`` and of every gearcrack module it
+    imports, directly or through others (with the packages' __init__ files)."""
+    if module not in SOURCES:
+        found, pending = {}, [module]
+        while pending:
+            name = pending.pop()
+            parts = name.split(".")
+            for depth in range(1, len(parts) + 1):  # importing a.b.c runs a and a.b first
+                package = Path(SOURCE_ROOT, *parts[:depth], "__init__.py")
+                if package.is_file():
+                    found.setdefault(".".join(parts[:depth]), package)
+            path = Path(SOURCE_ROOT, *parts).with_suffix(".py")
+            if name in found or not path.is_file():
+                continue
+            found[name] = path
+            pending += imported_modules(path)
+        SOURCES[module] = sorted(str(p) for n, p in found.items() if n.split(".")[0] == "gearcrack")
+    return SOURCES[module]
+
+
+IMPORTS = {}
+
+
+def imported_modules(path):
+    """The modules a source file imports anywhere in it (``from a import b``: a and a.b)."""
+    if path not in IMPORTS:
+        names = []
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names += [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                names += [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+        IMPORTS[path] = names
+    return IMPORTS[path]
+
+
+# The code of each figure: its module and every module of ours it imports, with the figure job's
+# (gearcrack.plotting.server, which saves through gearcrack.io), so that editing code reruns
+# every figure it affects and no other.
+FIGURE_CODE = {
+    fig: sorted(
+        set(
+            module_sources(f"gearcrack.plotting.{fig}")
+            + module_sources("gearcrack.plotting.server")
+        )
+    )
+    for fig in FIGURE_DATA
+}
+
+
+def figure_code(wildcards):
+    """The source files a figure's code consists of (FIGURE_CODE)."""
+    return FIGURE_CODE[wildcards.fig]
 
 
 def all_figures(wildcards):
@@ -278,7 +351,7 @@ def figure_labels(wildcards):
 
 def report_validation(wildcards):
     """validation.md/.csv of a study validated against the thesis (the report notes absence)."""
-    if STUDIES[wildcards.study].settings["validation"]["against_thesis"]:
+    if STUDIES[wildcards.study].settings.validation.against_thesis:
         return [f"results/{wildcards.study}/validation.{ext}" for ext in ("md", "csv")]
     return []
 
@@ -307,10 +380,10 @@ def simulate_mem_mb(wildcards):
 
 def simulation_mem_mb(study, levels):
     """The simulate rule's memory model for ``levels`` crack levels of ``study`` [MB]."""
-    record, dynamics = study.settings["record"], study.settings["dynamics"]
-    samples_per_revolution = record["sample_rate_hz"] / gc.shaft_frequency(study.gearbox)
-    steps_per_revolution = samples_per_revolution * dynamics["steps_per_sample"]
-    level_samples = levels * record["sample_rate_hz"] * record["duration_s"]
+    record, dynamics = study.settings.record, study.settings.dynamics
+    samples_per_revolution = record.sample_rate_hz / gc.shaft_frequency(study.gearbox)
+    steps_per_revolution = samples_per_revolution * dynamics.steps_per_sample
+    level_samples = levels * record.sample_rate_hz * record.duration_s
     return math.ceil(MEMORY_MARGIN * (111 + 3.5e-3 * steps_per_revolution + 2.9e-4 * level_samples))
 
 

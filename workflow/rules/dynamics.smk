@@ -19,11 +19,7 @@ rule simulate:
         runtime=10,  # at most 49 s (36 levels of the batched ode15s emulation)
     params:
         study="{study}",
-        settings=stage_settings("simulate"),
-        gearbox=gearbox,
-        dynamics=dynamics_settings,
-        fourier=fourier_settings,
-        record=record_settings,
+        settings=study_settings("gearbox", "fourier", "dynamics", "record"),
         cracks=chunk_cracks,
     message:
         "Simulate crack levels {wildcards.chunk} of study {wildcards.study}"
@@ -50,7 +46,7 @@ rule gather_signals:
         runtime=5,  # at most 3.2 s
     params:
         study="{study}",
-        settings=stage_settings("simulate"),
+        settings=study_settings(),
     message:
         "Gather the signals and Fourier fits of study {wildcards.study}"
     script:

@@ -1,13 +1,13 @@
-# Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting,
-# listed as an input so that editing it reruns that figure alone.  The code is found through
-# workflow.source_path (relative to this file), so the workflow runs from any directory.
+# Stage 5: figures.  One generic rule: each figure's code is a module of gearcrack.plotting; it
+# and every module of ours it imports are inputs (FIGURE_CODE), so that editing code reruns the
+# figures it affects and no other.  The job (gearcrack.plotting.server) draws in a forked child
+# of a warm process, which saves it most of its start-up.
 
 
 rule figure:
     input:
         unpack(figure_data),
-        code=lambda w: workflow.source_path(f"../../src/gearcrack/plotting/{w.fig}.py"),
-        shared=workflow.source_path("../../src/gearcrack/plotting/_common.py"),
+        code=figure_code,
     output:
         report(
             "results/{study}/figures/{fig}.png",
@@ -28,8 +28,10 @@ rule figure:
         mem_mb=320,
         runtime=5,
     params:
-        figure="{fig}",
+        python=job_python(),
+        datasets=figure_datasets,
     message:
         "Figure {wildcards.fig} of study {wildcards.study}"
-    script:
-        "../scripts/figure.py"
+    shell:
+        "{params.python:q} -m gearcrack.plotting.server {wildcards.fig:q} {output:q} {log:q} "
+        "{params.datasets}"

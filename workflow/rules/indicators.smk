@@ -1,5 +1,5 @@
 # Stage 4: residual signals, time- and frequency-domain indicators and the earliest-detection
-# table (thesis ch. 5).
+# table (thesis ch. 5); the indicators with the thesis's Method 1 variant for the validation.
 
 
 rule indicators:
@@ -8,6 +8,7 @@ rule indicators:
     output:
         residuals="results/{study}/residuals.nc",
         indicators="results/{study}/indicators.nc",
+        thesis_variant="results/{study}/indicators_thesis_variant.nc",
         detection_csv="results/{study}/detection.csv",
         detection_md="results/{study}/detection.md",
     log:
@@ -22,8 +23,7 @@ rule indicators:
         runtime=5,  # at most 6.9 s
     params:
         study="{study}",
-        settings=stage_settings("indicators"),
-        analysis=analysis_settings,
+        settings=study_settings("analysis"),
     message:
         "Residual signals, indicators and detection levels of study {wildcards.study}"
     script:

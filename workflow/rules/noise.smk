@@ -22,9 +22,7 @@ rule noise:
         runtime=noise_runtime,
     params:
         study="{study}",
-        settings=stage_settings("noise"),
-        noise=noise_settings,
-        analysis=analysis_settings,
+        settings=study_settings("analysis", "noise"),
     message:
         "Indicators under measurement noise and their detection levels, study {wildcards.study}"
     script:

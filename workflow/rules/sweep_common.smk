@@ -28,15 +28,9 @@ def point_study_name(wildcards):
 
 
 def point_settings(wildcards):
-    """The settings of a sweep point, without the job layout (which changes no number)."""
-    settings = dict(POINTS[(wildcards.sweep, wildcards.point)].study.settings)
-    settings["dynamics"] = {k: v for k, v in settings["dynamics"].items() if k != "levels_per_job"}
-    return canonical(settings)
-
-
-def point_gearbox(wildcards):
-    """The gearbox content of a sweep point (the base study's with the point's values)."""
-    return canonical(POINTS[(wildcards.sweep, wildcards.point)].study.gearbox)
+    """The settings of a sweep point, every section with its gearbox content, as JSON (without
+    the job layout, which changes no number)."""
+    return POINTS[(wildcards.sweep, wildcards.point)].study.sections_json(SECTIONS)
 
 
 def sweep_point_files(name):
@@ -86,8 +80,8 @@ def sweep_point_mem_mb(wildcards):
     samples at 60 kHz, predicted 297 MB)."""
     study = POINTS[(wildcards.sweep, wildcards.point)].study
     levels = len(study.levels)
-    record = study.settings["record"]
-    signals_mb = 19 * 8 * levels * record["sample_rate_hz"] * record["duration_s"] / 1e6
+    record = study.settings.record
+    signals_mb = 19 * 8 * levels * record.sample_rate_hz * record.duration_s / 1e6
     return simulation_mem_mb(study, levels) + math.ceil(MEMORY_MARGIN * 0.7 * signals_mb)
 
 

@@ -30,7 +30,6 @@ rule sweep_point:
     params:
         study=point_study_name,
         settings=point_settings,
-        gearbox=point_gearbox,
     message:
         "Sweep {wildcards.sweep}, point {wildcards.point}: stiffness, simulation, indicators"
     script:
@@ -57,7 +56,6 @@ rule sweep_modes:
     params:
         study=point_study_name,
         settings=point_settings,
-        gearbox=point_gearbox,
     message:
         "Sweep {wildcards.sweep}, point {wildcards.point}: modes of the 6-DOF model"
     script:

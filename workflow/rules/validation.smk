@@ -19,12 +19,10 @@ rule validation:
         runtime=5,  # at most 8.4 s
     params:
         study="{study}",
-        analysis=analysis_settings,
+        settings=study_settings("analysis", "validation"),
         companion=companion_study,
-        companion_analysis=companion_analysis,
+        companion_settings=companion_settings,
         stiffness_companion=stiffness_companion_study,
-        gearbox=gearbox,
-        dynamics=dynamics_settings,
     message:
         "Validate study {wildcards.study} against the thesis"
     script:

@@ -5,11 +5,9 @@ from pathlib import Path
 VERIFICATION_FILE = Path(workflow.basedir) / "config" / "verification.yaml"
 try:
     VERIFICATION = gc.load_yaml(VERIFICATION_FILE)
-    gc.check_config(
-        VERIFICATION,
-        "config/verification.yaml",
-        Path(workflow.basedir) / "workflow/schemas/verification.schema.yaml",
-    )
+    problems = gc.schema_errors(VERIFICATION, "verification", "config/verification.yaml")
+    if problems:
+        raise gc.ConfigError("\n".join(problems))
 except gc.ConfigError as error:
     sys.exit(f"Configuration error:\n{error}")
 FE_GEARS = VERIFICATION["fe"]["gears"]
@@ -18,9 +16,7 @@ FE_GEARS = VERIFICATION["fe"]["gears"]
 def verification_gearbox(name):
     """A gearbox file of the verification, validated, with its schema defaults filled."""
     gearbox = gc.load_yaml(Path(workflow.basedir) / name)
-    problems = gc.schema_errors(
-        gearbox, Path(workflow.basedir) / "workflow/schemas/gearbox.schema.yaml", name
-    )
+    problems = gc.schema_errors(gearbox, "gearbox", name)
     if problems:
         sys.exit("Configuration error:\n" + "\n".join(problems))
     return canonical(gearbox)

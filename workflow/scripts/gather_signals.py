@@ -10,11 +10,13 @@ from contextlib import ExitStack
 import xarray as xr
 
 from gearcrack import io, pipeline
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "gather_signals")
 start = time.perf_counter()
 stiffness = xr.load_dataset(snakemake.input.stiffness, engine="netcdf4")
-provenance = io.provenance(snakemake.params.settings, snakemake.params.study)
+settings = StageSettings.from_json(snakemake.params.study, snakemake.params.settings)
+provenance = settings.provenance()
 
 
 def signal_chunks(chunks, attrs):

@@ -1,7 +1,10 @@
 """Residual signals, indicators and earliest detection (thesis ch. 5) -> residuals.nc, ...
 
-Run by Snakemake (rule ``indicators``); the analysis settings arrive through
-``snakemake.params.analysis`` (see :mod:`gearcrack.analysis`).
+Also the indicators with the thesis's Method 1 variant (indicators_thesis_variant.nc), which
+the validation table and Figure 5.4 set beside the study's.
+
+Run by Snakemake (rules ``indicators`` and ``indicators_by_signal``); the settings arrive
+through ``snakemake.params.settings`` (see :mod:`gearcrack.analysis`).
 """
 
 import time
@@ -9,26 +12,31 @@ import time
 import xarray as xr
 
 from gearcrack import analysis, io, pipeline
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "indicators")
 start = time.perf_counter()
 params = snakemake.params
-settings = analysis.resolve_settings(params.analysis)
-provenance = io.provenance(params.settings, params.study)
+stage = StageSettings.from_json(params.study, params.settings)
+settings = stage.analysis
+provenance = stage.provenance()
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
 signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
 log.info(
     "study %s: %s at %d crack levels; Method 1 removes %d mesh and %d shaft harmonics (%s)",
     params.study,
-    settings["signal_variable"],
+    settings.signal_variable,
     signals.sizes["crack_level"],
-    settings["n_mesh_harmonics"],
-    settings["n_shaft_harmonics"],
-    settings["method1_variant"],
+    settings.n_mesh_harmonics,
+    settings.n_shaft_harmonics,
+    settings.method1_variant,
 )
 residuals, indicators, rows = pipeline.indicator_stage(signals, settings)
 residuals.attrs.update(provenance)
 indicators.attrs.update(provenance)
+if "thesis_variant" in snakemake.output.keys():  # rule indicators_by_signal has none
+    thesis_variant = analysis.thesis_variant_indicators(signals, residuals, settings)
+    io.write_netcdf(thesis_variant.assign_attrs(provenance), snakemake.output.thesis_variant)
 io.write_netcdf(residuals, snakemake.output.residuals)
 io.write_netcdf(indicators, snakemake.output.indicators)
 analysis.write_detection_csv(rows, snakemake.output.detection_csv)

@@ -39,6 +39,8 @@ with tempfile.TemporaryDirectory(prefix="gearcrack-kernel-") as sockets:
         progress_bar=False,
         record_timing=False,  # nbclient's per-cell timestamps
         config=Config({"KernelManager": {"transport": "ipc", "ip": f"{sockets}/kernel"}}),
+        # The kernel stopped without the graceful shutdown's wait: the same notebook, ~1 s sooner.
+        shutdown_kernel="immediate",
     )
 
 for key in TIMES:

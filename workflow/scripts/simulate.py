@@ -1,6 +1,6 @@
 """Simulate a chunk of crack levels (thesis ch. 4) -> signals/{chunk}.nc.
 
-Run by Snakemake (rule ``simulate``); all settings arrive through ``snakemake.params``.
+Run by Snakemake (rule ``simulate``); the settings arrive through ``snakemake.params.settings``.
 """
 
 import time
@@ -8,16 +8,23 @@ import time
 import xarray as xr
 
 from gearcrack import io, pipeline
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "simulate")
 start = time.perf_counter()
 params = snakemake.params
+settings = StageSettings.from_json(params.study, params.settings)
 log.info("study %s, chunk %s", params.study, snakemake.wildcards.chunk)
 stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
 chunk = pipeline.simulate_stage(
-    params.gearbox, params.dynamics, params.fourier, params.record, stiffness, params.cracks
+    settings.gearbox,
+    settings.dynamics,
+    settings.fourier,
+    settings.record,
+    stiffness,
+    params.cracks,
 )
-chunk.attrs.update(io.provenance(params.settings, params.study))
+chunk.attrs.update(settings.provenance())
 io.write_netcdf(chunk, snakemake.output[0])
 log.info(
     "wrote %s: %d levels x %d samples in %.1f s",

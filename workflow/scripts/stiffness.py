@@ -1,19 +1,21 @@
-"""Mesh stiffness of every crack level of a study (thesis ch. 3) -> stiffness.nc.
+"""Compute the mesh stiffness of every crack level of a study (thesis ch. 3) -> stiffness.nc.
 
-Run by Snakemake (rule ``stiffness``); all settings arrive through ``snakemake.params``.
+Run by Snakemake (rule ``stiffness``); the settings arrive through ``snakemake.params.settings``.
 ``stiffness.model`` chooses the thesis's model or ``fillet_foundation``.
 """
 
 import time
 
 from gearcrack import io, pipeline
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "stiffness")
 start = time.perf_counter()
 params = snakemake.params
+settings = StageSettings.from_json(params.study, params.settings)
 log.info("study %s", params.study)
-dataset = pipeline.stiffness_stage(params.gearbox, params.crack, params.stiffness)
-dataset.attrs.update(io.provenance(params.settings, params.study))
+dataset = pipeline.stiffness_stage(settings.gearbox, settings.crack, settings.stiffness)
+dataset.attrs.update(settings.provenance())
 io.write_netcdf(dataset, snakemake.output[0])
 log.info(
     "wrote %s: %d levels x %d angles in %.2f s",

@@ -7,14 +7,14 @@ whose other stages the study rules build.
 import xarray as xr
 
 from gearcrack import io, pipeline
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "sweep_modes")
 
 params = snakemake.params
+settings = StageSettings.from_json(params.study, params.settings)
 stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
-modes = pipeline.modes_stage(params.gearbox, params.settings["dynamics"], stiffness)
-modes.attrs.update(
-    io.provenance({"settings": params.settings, "gearbox": params.gearbox}, params.study)
-)
+modes = pipeline.modes_stage(settings.gearbox, settings.dynamics, stiffness)
+modes.attrs.update(settings.provenance())
 io.write_netcdf(modes, snakemake.output[0])
 log.info("wrote %s: %d underdamped modes", snakemake.output[0], modes.sizes["mode"])

@@ -11,24 +11,26 @@ import time
 
 from gearcrack import analysis, io, pipeline, sweep
 from gearcrack.dynamics import UnstableError
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "sweep_point")
 start = time.perf_counter()
 
 params = snakemake.params
 out = snakemake.output
-settings, gearbox = params.settings, params.gearbox
-provenance = io.provenance({"settings": settings, "gearbox": gearbox}, params.study)
+settings = StageSettings.from_json(params.study, params.settings)
+gearbox = settings.gearbox
+provenance = settings.provenance()
 log.info("%s: all stages of the point in one process", params.study)
 
-stiffness = pipeline.stiffness_stage(gearbox, settings["crack"], settings["stiffness"])
-modes = pipeline.modes_stage(gearbox, settings["dynamics"], stiffness)
+stiffness = pipeline.stiffness_stage(gearbox, settings.crack, settings.stiffness)
+modes = pipeline.modes_stage(gearbox, settings.dynamics, stiffness)
 try:
     chunk = pipeline.simulate_stage(
         gearbox,
-        settings["dynamics"],
-        settings["fourier"],
-        settings["record"],
+        settings.dynamics,
+        settings.fourier,
+        settings.record,
         stiffness,
         stiffness["crack_id"].to_numpy().tolist(),
     )
@@ -41,7 +43,7 @@ else:
     signals.attrs = {**chunk.attrs, "title": "simulated gearbox responses (thesis ch. 4)"}
     fits = pipeline.fits_part(chunk, stiffness)
     fits.attrs = {"title": "Fourier fits of the mesh stiffness (eqs 4.8-4.9)"}
-    _, indicators, rows = pipeline.indicator_stage(signals, settings["analysis"])
+    _, indicators, rows = pipeline.indicator_stage(signals, settings.analysis)
 for dataset, path in (
     (stiffness, out.stiffness),
     (signals, out.signals),

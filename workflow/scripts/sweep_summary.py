@@ -9,6 +9,7 @@ import csv
 import xarray as xr
 
 from gearcrack import io, sweep
+from gearcrack.settings import provenance
 
 log = io.rule_log(snakemake.log[0], "sweep_summary")
 
@@ -55,7 +56,7 @@ summary = sweep.summary_dataset(
 summary.attrs = {
     "title": f"sweep {snakemake.params.sweep}: earliest detection and indicator trends",
     "sweep": snakemake.params.sweep,
-    **io.provenance(layout, f"sweeps/{snakemake.params.sweep}"),
+    **provenance(f"sweeps/{snakemake.params.sweep}", layout),
 }
 io.write_netcdf(summary, snakemake.output.summary)
 rows = sweep.points_rows(axes, points)

@@ -9,10 +9,11 @@ from pathlib import Path
 import xarray as xr
 
 from gearcrack import config, io, model_comparison, validation
+from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "validation")
 start = time.perf_counter()
-STAGES = ("stiffness", "signals", "indicators")
+STAGES = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
 FAILED = ("quantity", "thesis", "ours", "unit")
 
 
@@ -25,12 +26,17 @@ def results(prefix, settings):
 
 
 params = snakemake.params
-companion = results("companion_", params.companion_analysis) if params.companion else None
-rows = validation.validation_rows(results("", params.analysis), companion, params.companion)
+settings = StageSettings.from_json(params.study, params.settings)
+analysis = settings.analysis
+companion = None
+if params.companion:
+    companion_analysis = StageSettings.from_json(params.companion, params.companion_settings)
+    companion = results("companion_", companion_analysis.analysis)
+rows = validation.validation_rows(results("", analysis), companion, params.companion)
 validation.write_csv(rows, snakemake.output.csv)
 validation.write_markdown(rows, snakemake.output.md, params.study)
 if params.stiffness_companion:
-    pair = config.gear_pair(params.gearbox)
+    pair = config.gear_pair(settings.gearbox)
     detections = {"thesis model": snakemake.input.detection}
     detections["fillet_foundation"] = snakemake.input.fillet_detection
     for name, path in snakemake.input.items():
@@ -38,7 +44,7 @@ if params.stiffness_companion:
             detections[f"fillet_foundation, {name.removeprefix('fillet_detection_')}"] = path
     section = model_comparison.comparison_markdown(
         pair,
-        config.gearbox_model(params.gearbox, pair, params.dynamics),
+        config.gearbox_model(settings.gearbox, pair, settings.dynamics),
         xr.load_dataset(snakemake.input.stiffness, engine="netcdf4"),
         xr.load_dataset(snakemake.input.fillet_stiffness, engine="netcdf4"),
         detections,
