@@ -162,7 +162,7 @@ def fillet_stiffness_timing(study: config.Study, thesis_s: float) -> dict[str, f
     """All crack levels of the thesis grid by fillet_foundation, beside the thesis's model."""
     settings = study.settings
     model = fillet_model(study.pair, study.gearbox)
-    angle = math.radians(settings["crack"]["angle_deg"])
+    angle = math.radians(settings.crack.angle_deg)
     full = model.full_crack_length(angle)
     cracks = [
         config.crack_from_length(study.pair, level.percent / 100 * full, angle, model.q1_max(angle))
@@ -171,8 +171,8 @@ def fillet_stiffness_timing(study: config.Study, thesis_s: float) -> dict[str, f
     seconds, _ = timed(
         lambda: model.mesh_stiffness(
             cracks,
-            samples_per_mesh=settings["stiffness"]["samples_per_mesh"],
-            cracked_tooth=settings["crack"]["cracked_tooth"],
+            samples_per_mesh=settings.stiffness.samples_per_mesh,
+            cracked_tooth=settings.crack.cracked_tooth,
         ),
         repeat=3,
     )

@@ -83,22 +83,22 @@ def job_seconds(workdir: Path) -> list[float]:
 def first_point(workdir: Path) -> config.Study:
     """The study of the first point of sweep ``bench``."""
     cfg = config.load_yaml(workdir / "config/config.yaml")
-    config.check_config(cfg, "config", workdir / "workflow/schemas/config.schema.yaml")
-    return config.load_sweeps(cfg, workdir, "workflow/schemas")["bench"].points[0].study
+    config.check_config(cfg)
+    return config.load_sweeps(cfg, workdir)["bench"].points[0].study
 
 
 def in_process_point(study: config.Study) -> float:
     """One point's stages computed in this process (imports done): the work of a point job."""
     settings, gearbox = study.settings, study.gearbox
     start = time.perf_counter()
-    stiffness = pipeline.stiffness_stage(gearbox, settings["crack"], settings["stiffness"])
+    stiffness = pipeline.stiffness_stage(gearbox, settings.crack, settings.stiffness)
     ids = stiffness["crack_id"].to_numpy().tolist()
     chunk = pipeline.simulate_stage(
-        gearbox, settings["dynamics"], settings["fourier"], settings["record"], stiffness, ids
+        gearbox, settings.dynamics, settings.fourier, settings.record, stiffness, ids
     )
     signals = pipeline.signals_part(chunk, stiffness)
-    pipeline.indicator_stage(signals, settings["analysis"])
-    pipeline.modes_stage(gearbox, settings["dynamics"], stiffness)
+    pipeline.indicator_stage(signals, settings.analysis)
+    pipeline.modes_stage(gearbox, settings.dynamics, stiffness)
     return time.perf_counter() - start
 
 

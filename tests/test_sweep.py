@@ -14,8 +14,6 @@ from gearcrack.dynamics import linear_system
 
 from .conftest import ROOT
 
-SCHEMAS = "workflow/schemas"
-
 
 def small_sweep(**changes):
     """A two-axis sweep of the thesis study (speed x mesh damping), whole revolutions."""
@@ -37,8 +35,8 @@ def load(workflow_config, **sweeps):
     cfg = copy.deepcopy(workflow_config)
     cfg["sweeps"] = list(sweeps)
     cfg["sweep_settings"] = sweeps
-    config.check_config(cfg, "config", ROOT / SCHEMAS / "config.schema.yaml")
-    return config.load_sweeps(cfg, ROOT, SCHEMAS)
+    config.check_config(cfg)
+    return config.load_sweeps(cfg, ROOT)
 
 
 def thesis_base(workflow_config):
@@ -142,8 +140,8 @@ def test_bad_axes_are_refused(spec, message):
 
 
 def test_key_paths_checked_against_the_schemas():
-    study_schema = config._resolved_definition(ROOT / SCHEMAS / "config.schema.yaml", "study")
-    gearbox_schema = config.load_yaml(ROOT / SCHEMAS / "gearbox.schema.yaml")
+    study_schema = config._study_schema()
+    gearbox_schema = config.packaged_schema("gearbox")
     good = ["crack.angle_deg", "gearbox.operation.input_speed_hz", "noise.snr_db"]
     for key in good:
         assert sweep.key_problem(key, study_schema, gearbox_schema) is None
@@ -165,12 +163,12 @@ def test_valid_sweep_loads_with_a_study_per_point(workflow_config):
     assert len(points) == 6
     study = points[-1].study
     assert study.name == f"sweeps/s/points/{points[-1].id}"
-    assert study.settings["validation"]["against_thesis"] is False
+    assert study.settings.validation.against_thesis is False
     assert sweeps["s"].base_values == {"input_speed_hz": 30, "damping_factor_s": 3.99e-6}
     # whole revolutions applied per point: 0.1 s holds 3 revolutions at 30 Hz, and is
     # shortened to 2 revolutions (0.08 s) at 25 Hz
-    assert study.settings["record"]["duration_s"] == pytest.approx(0.1)
-    assert points[0].study.settings["record"]["duration_s"] == pytest.approx(0.08)
+    assert study.settings.record.duration_s == pytest.approx(0.1)
+    assert points[0].study.settings.record.duration_s == pytest.approx(0.08)
 
 
 @pytest.mark.parametrize(
@@ -224,16 +222,16 @@ def test_record_of_fractional_revolutions_is_an_error_without_whole_revolutions(
         load(workflow_config, s=spec)
     spec["overrides"] = {"record.whole_revolutions": True}
     points = load(workflow_config, s=spec)["s"].points
-    record = points[0].study.settings["record"]  # 25.5 Hz: the axis is sorted
-    revolutions = record["duration_s"] * 25.5
-    assert abs(revolutions - round(revolutions)) <= 0.5 * 25.5 / record["sample_rate_hz"]
+    record = points[0].study.settings.record  # 25.5 Hz: the axis is sorted
+    revolutions = record.duration_s * 25.5
+    assert abs(revolutions - round(revolutions)) <= 0.5 * 25.5 / record.sample_rate_hz
 
 
 def test_a_sweep_not_defined_is_named(workflow_config):
     cfg = copy.deepcopy(workflow_config)
     cfg["sweeps"] = ["missing"]
     with pytest.raises(config.ConfigError, match="sweeps: 'missing' is not defined"):
-        config.load_sweeps(cfg, ROOT, SCHEMAS)
+        config.load_sweeps(cfg, ROOT)
 
 
 # --- summary ----------------------------------------------------------------------------------

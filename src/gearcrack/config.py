@@ -45,6 +45,7 @@ __all__ = [
     "Study",
     "Sweep",
     "build_study",
+    "check_config",
     "check_gearbox",
     "crack_grid",
     "gear_pair",
@@ -55,6 +56,7 @@ __all__ = [
     "load_workflow",
     "load_yaml",
     "noise_problems",
+    "packaged_schema",
     "schema_errors",
     "study_settings",
 ]
@@ -194,9 +196,8 @@ def load_workflow(
     ConfigError
         With one line per problem, each naming the file, the key and the reason.
     """
-    problems = schema_errors(workflow_config, "config", "config")
-    if problems:
-        raise ConfigError("\n".join(problems))
+    check_config(workflow_config)
+    problems: list[str] = []
     studies: dict[str, Study] = {}
     for name in workflow_config["studies"]:
         if name not in workflow_config["study_settings"]:
@@ -220,6 +221,19 @@ def load_workflow(
         raise ConfigError("\n".join(problems))
     warnings = [f"{name}: {w}" for name, study in studies.items() for w in study.warnings]
     return studies, warnings
+
+
+def check_config(workflow_config: dict[str, Any]) -> None:
+    """Check ``config.yaml``'s content against the packaged schema, filling its defaults.
+
+    Raises
+    ------
+    ConfigError
+        With one line per violation, each naming the key and the reason.
+    """
+    problems = schema_errors(workflow_config, "config", "config")
+    if problems:
+        raise ConfigError("\n".join(problems))
 
 
 def load_study(config_path: str | Path, name: str, *, root: str | Path | None = None) -> Study:

@@ -117,11 +117,22 @@ def rule_inputs(consumer, wildcards):
     called)."""
     paths = []
     for item in consumer.input:
-        value = item(SimpleNamespace(**wildcards)) if callable(item) else item
+        function = input_function(item)
+        value = item if function is None else function(SimpleNamespace(**wildcards))
         value = value.values() if isinstance(value, dict) else value
         values = [value] if isinstance(value, str) else value
         paths += [str(v).format_map(wildcards) for v in values]
     return paths
+
+
+def input_function(item):
+    """The input function of a rule's input item, or None for a path (unpack() wraps it)."""
+    if hasattr(item, "is_callable"):  # an _IOFile
+        if not item.is_callable():
+            return None
+        item = item._file
+    function = getattr(item, "callable", None) or item
+    return function if callable(function) else None
 
 
 def output_match(producer, path):

@@ -7,8 +7,9 @@ matplotlib; drawing takes a fraction of that.  The workflow's figure rule runs
 
 which hands the job to a *server* that has imported those libraries once and forks a child per
 figure.  The child is a fresh copy of the warm process: it takes the job's working directory and
-environment, reads that directory's ``matplotlibrc`` again, imports the figure's module and
-every module of ours it needs anew (the server imports none of them), draws with
+environment, resets matplotlib's style to the project's (:data:`gearcrack.plotting.STYLE`),
+imports the figure's module and every module of ours it needs anew (the server imports none of
+them but ``gearcrack.plotting`` itself, whose source is part of the server's key), draws with
 :func:`render`, writes the PNG and the job's log, and exits with the job's status, which the
 job's process passes on to Snakemake.  The PNG is the one the job would draw in its own
 process: the same code draws it either way.
@@ -132,7 +133,9 @@ def socket_path() -> Path:
     status = directory.stat()
     if status.st_uid != os.getuid() or status.st_mode & 0o077:
         raise PermissionError(f"{directory} is not private to this user")
-    source = Path(__file__).read_bytes()
+    # A server runs this module and the package's __init__ (the style): editing either starts
+    # a new one.
+    source = Path(__file__).read_bytes() + (Path(__file__).parent / "__init__.py").read_bytes()
     key = "\0".join([sys.executable, sys.version, __file__, os.getcwd()]).encode() + source
     return directory / f"{hashlib.sha256(key).hexdigest()[:16]}.sock"
 
@@ -246,9 +249,11 @@ def _child(connection: socket.socket) -> int:
         os.environ.update(request["environ"])
         import matplotlib  # noqa: PLC0415 (imported by the server already)
 
-        # The job's style: its directory's matplotlibrc, read as a fresh process reads it.
+        from gearcrack import plotting  # noqa: PLC0415
+
+        # The job's style, as a fresh process has it: matplotlib's defaults, then ours.
         matplotlib.rcdefaults()
-        matplotlib.rc_file(matplotlib.matplotlib_fname())
+        plotting.use_style()
         status = _in_process(request)
         connection.sendall(f"{status}\n".encode())
     return status
