@@ -410,7 +410,7 @@ def stiffness_dataset(
     angle = cracks[0].angle
     if model is None:
         theta, grid = mesh_stiffness(pair, cracks, **options)
-        _, samples = mesh_stiffness(pair, sample_cracks, **options)
+        samples = _sample_stiffness(lambda c: mesh_stiffness(pair, c, **options), sample_cracks)
 
         def case(crack):
             return crack_case(pair, crack)
@@ -425,7 +425,7 @@ def stiffness_dataset(
         }
     else:
         theta, grid = model.mesh_stiffness(cracks, **options)
-        _, samples = model.mesh_stiffness(sample_cracks, **options)
+        samples = _sample_stiffness(lambda c: model.mesh_stiffness(c, **options), sample_cracks)
         case = model.crack_case
         model_attrs = model.crack_attrs(angle)
     stiffness_attrs = {"units": "N m-1", "long_name": "total effective mesh stiffness k_t"}
@@ -485,6 +485,14 @@ def stiffness_dataset(
             pair, angle, cracked_tooth, nodes, min_section_fraction, model_attrs
         ),
     )
+
+
+def _sample_stiffness(stiffness_of, sample_cracks: list[Crack]) -> FloatArray:
+    """k_t of the sample cracks (Table 3.2), shape (0, theta) when a study gives none."""
+    if not sample_cracks:
+        theta, _ = stiffness_of([Crack(0.0, 0.0, math.pi / 4)])
+        return np.empty((0, theta.size))
+    return stiffness_of(sample_cracks)[1]
 
 
 def _geometry_attributes(
