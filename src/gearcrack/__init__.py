@@ -15,8 +15,10 @@ __all__ = ["Study", "__version__", "simulate"]
 
 
 def __getattr__(name: str):
-    """``gearcrack.Study`` and ``gearcrack.simulate`` (:mod:`gearcrack.api`), imported on use so
-    that ``import gearcrack`` stays light (the Snakefile imports it)."""
+    """``gearcrack.Study`` and ``gearcrack.simulate`` (:mod:`gearcrack.api`), on first use.
+
+    Imported lazily, so that ``import gearcrack`` stays light (the Snakefile imports it).
+    """
     if name in ("Study", "simulate"):
         from gearcrack import api  # noqa: PLC0415
 

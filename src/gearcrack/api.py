@@ -33,7 +33,7 @@ from typing import Any
 import xarray as xr
 
 from gearcrack import config, pipeline
-from gearcrack.settings import SECTIONS, ConfigError, load_yaml
+from gearcrack.settings import SECTIONS, ConfigError
 
 __all__ = ["DEFAULT_SETTINGS", "Study", "default_settings", "simulate"]
 
@@ -184,10 +184,10 @@ class Study:
 
 
 def default_settings(gearbox: Mapping[str, Any]) -> dict[str, Any]:
-    """The study settings :func:`simulate` gives a gearbox: :data:`DEFAULT_SETTINGS`, a record
-    of the gearbox's own, and the schema's defaults for everything else.
+    """The study settings :func:`simulate` gives a gearbox.
 
-    The record holds 3 shaft revolutions (whole revolutions) sampled at the lowest multiple of
+    :data:`DEFAULT_SETTINGS`, a record of the gearbox's own, and the schema's defaults for
+    everything else.  The record holds 3 shaft revolutions (whole revolutions) sampled at the lowest multiple of
     1 kHz whose Nyquist frequency lies above the Method 1 band (8 mesh harmonics and their
     first sidebands, ``8 f_m + f_1``) with a 25 % margin.
     """
