@@ -187,9 +187,9 @@ def default_settings(gearbox: Mapping[str, Any]) -> dict[str, Any]:
     """The study settings :func:`simulate` gives a gearbox.
 
     :data:`DEFAULT_SETTINGS`, a record of the gearbox's own, and the schema's defaults for
-    everything else.  The record holds 3 shaft revolutions (whole revolutions) sampled at the lowest multiple of
-    1 kHz whose Nyquist frequency lies above the Method 1 band (8 mesh harmonics and their
-    first sidebands, ``8 f_m + f_1``) with a 25 % margin.
+    everything else.  The record holds 3 shaft revolutions (whole revolutions) sampled at the
+    lowest multiple of 1 kHz whose Nyquist frequency lies above the Method 1 band (8 mesh
+    harmonics and their first sidebands, ``8 f_m + f_1``) with a 25 % margin.
     """
     shaft = config.shaft_frequency(gearbox)
     mesh = int(gearbox["gear_pair"]["pinion_teeth"]) * shaft
