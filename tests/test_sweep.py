@@ -9,7 +9,7 @@ import pytest
 import scipy.linalg
 import xarray as xr
 
-from gearcrack import config, sweep
+from gearcrack import config, settings, sweep
 from gearcrack.dynamics import linear_system
 
 from .conftest import ROOT
@@ -301,13 +301,22 @@ def test_summary_places_every_point_on_its_axes():
 
 def test_modes_without_damping_are_the_undamped_natural_frequencies(workflow_config):
     """With every damping zero and Newton's sign, |lambda| are sqrt(eig(K, M)) of the 6 DOFs."""
-    gearbox = config.load_yaml(ROOT / "config/gearboxes/thesis.yaml")
+    gearbox = config.load_gearbox(ROOT / "config/gearboxes/thesis.yaml")
     for key in list(gearbox["supports"]):
         if "damping" in key:
             gearbox["supports"][key] = 0.0
     gearbox["mesh"]["damping_factor_s"] = 0.0
     pair = config.gear_pair(gearbox)
-    model = config.gearbox_model(gearbox, pair, {"mesh_force_sign": "newton", "torque": "balanced"})
+    dynamics = settings.section(
+        "dynamics",
+        {
+            "stiffness_model": "fourier",
+            "mesh_force_sign": "newton",
+            "torque": "balanced",
+            "method": "periodic",
+        },
+    )
+    model = config.gearbox_model(gearbox, pair, dynamics)
     k = 8.9e8
     frequencies, damping, mesh = linear_system(model).modes(k)
     g = model.deflection_vector

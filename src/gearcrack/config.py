@@ -185,6 +185,9 @@ def load_workflow(
 
     The configuration is validated once against the packaged schema (which fills the
     defaults in ``workflow_config``), each listed study's gearbox file once against its schema.
+    The studies a listed study's validation compares with (``validation.companion``,
+    ``validation.stiffness_companion``) are loaded too, listed or not: a study's outputs do not
+    depend on which other studies are built with it.
 
     Returns
     -------
@@ -199,28 +202,46 @@ def load_workflow(
     check_config(workflow_config)
     problems: list[str] = []
     studies: dict[str, Study] = {}
-    for name in workflow_config["studies"]:
+    pending = [("studies", name) for name in workflow_config["studies"]]
+    while pending:
+        key, name = pending.pop(0)
+        if name in studies:
+            continue
         if name not in workflow_config["study_settings"]:
             known = ", ".join(sorted(workflow_config["study_settings"]))
             problems.append(
-                f"config: studies: '{name}' is not defined in study_settings (defined: {known})"
+                f"config: {key}: '{name}' is not defined in study_settings (defined: {known})"
             )
             continue
-        data = workflow_config["study_settings"][name]
-        try:
-            gearbox = load_yaml(Path(root) / data["gearbox"])
-        except ConfigError as err:
-            problems.append(f"config: study_settings.{name}.gearbox: {err}")
+        study, found = _load_study(name, workflow_config["study_settings"][name], root)
+        problems += found
+        if study is None:
             continue
-        try:
-            gearbox = check_gearbox(gearbox, data["gearbox"])
-            studies[name] = build_study(name, from_mapping(StudySettings, data), gearbox)
-        except ConfigError as err:
-            problems += str(err).splitlines()
+        studies[name] = study
+        # The studies its validation table compares with: built with it, whatever is listed.
+        for other in ("companion", "stiffness_companion"):
+            companion = getattr(study.settings.validation, other)
+            if companion is not None:
+                pending.append((f"study_settings.{name}.validation.{other}", companion))
     if problems:
         raise ConfigError("\n".join(problems))
     warnings = [f"{name}: {w}" for name, study in studies.items() for w in study.warnings]
     return studies, warnings
+
+
+def _load_study(
+    name: str, data: dict[str, Any], root: str | Path
+) -> tuple[Study | None, list[str]]:
+    """Study ``name`` of ``study_settings`` (schema-valid), or None and its problems."""
+    try:
+        gearbox = load_yaml(Path(root) / data["gearbox"])
+    except ConfigError as err:
+        return None, [f"config: study_settings.{name}.gearbox: {err}"]
+    try:
+        gearbox = check_gearbox(gearbox, data["gearbox"])
+        return build_study(name, from_mapping(StudySettings, data), gearbox), []
+    except ConfigError as err:
+        return None, str(err).splitlines()
 
 
 def check_config(workflow_config: dict[str, Any]) -> None:

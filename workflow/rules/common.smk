@@ -21,12 +21,16 @@ try:
 except gc.ConfigError as error:
     sys.exit(f"Configuration error:\n{error}")
 # The points of sweeps with outputs: full are studies of their own.
-STUDIES |= {
+FULL_POINTS = {
     point.study.name: point.study
     for sweep in SWEEPS.values()
     if sweep.outputs == "full"
     for point in sweep.points
 }
+STUDIES |= FULL_POINTS
+# What the default target builds: the listed studies (STUDIES also holds their validation's
+# companions, whose results the tables read) and the full sweep points.
+TARGET_STUDIES = [*config["studies"], *FULL_POINTS]
 for warning in CONFIG_WARNINGS:
     print(f"Configuration warning: {warning}", file=sys.stderr)
 
@@ -45,7 +49,7 @@ wildcard_constraints:
 def all_targets():
     """Every final output of every listed study."""
     targets = []
-    for study in STUDIES:
+    for study in TARGET_STUDIES:
         targets += [f"results/{study}/{stage}.nc" for stage in ("stiffness", "signals")]
         targets += [
             f"results/{study}/{name}"
@@ -167,7 +171,7 @@ def chunk_cracks(wildcards):
 
 # --- validation ----------------------------------------------------------------------------------
 def validation_inputs(wildcards):
-    """The study's results and, when it is built too, the companion study's."""
+    """The study's results and its companion study's (built with it, listed or not)."""
     stages = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
     inputs = {stage: f"results/{wildcards.study}/{stage}.nc" for stage in stages}
     companion = companion_study(wildcards)

@@ -6,6 +6,7 @@ the job holds one chunk in memory however many crack levels the study has.
 
 import time
 from contextlib import ExitStack
+from pathlib import Path
 
 import xarray as xr
 
@@ -64,3 +65,11 @@ with ExitStack() as files:
         signal_chunks(chunks, attrs), snakemake.output.signals, "crack_level"
     )
 log.info("wrote %s in %.1f s", snakemake.output.signals, time.perf_counter() - start)
+# Chunks of another levels_per_job (which changes no number, so no setting reruns anything for
+# it) are stale: keep only this gather's.
+chunk_dir = Path(snakemake.output.signals).parent / "signals"
+current = {Path(path).resolve() for path in snakemake.input.chunks}
+for stale in sorted(chunk_dir.glob("c*-c*.nc")):
+    if stale.resolve() not in current:
+        stale.unlink()
+        log.info("removed %s, a chunk of another dynamics.levels_per_job", stale)

@@ -16,6 +16,8 @@ import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from gearcrack.catalogue import INDICATORS
+
 SIGNAL_TITLES = {
     "original": "original signal",
     "residual_method1": "residual, Method 1",
@@ -23,6 +25,15 @@ SIGNAL_TITLES = {
     "frequency_domain": "frequency domain",
 }
 NOT_DETECTED = "not detected"
+
+
+def display_name(indicator: str, signal: str = "") -> str:
+    """An indicator's name in legends (the catalogue's); the frequency-domain FGP as such."""
+    if signal == "frequency_domain":
+        return INDICATORS["frequency_fgp"].display_name
+    return INDICATORS[indicator].display_name if indicator in INDICATORS else indicator
+
+
 #: One colour and marker per indicator (up to 14 indicators are told apart).
 COLOURS = [
     "#1f77b4",
@@ -143,7 +154,8 @@ def make_detection_figure(summary: xr.Dataset, dim: str, base: Mapping[str, Any]
             if signal == "frequency_domain" and indicator != "fgp":
                 continue
             color, marker = COLOURS[n % len(COLOURS)], MARKERS[n % len(MARKERS)]
-            ax.plot(x, levels, color=color, marker=marker, ms=4, lw=1.1, label=indicator)
+            label = display_name(indicator, signal)
+            ax.plot(x, levels, color=color, marker=marker, ms=4, lw=1.1, label=label)
             missed = np.isnan(levels)
             ax.plot(
                 x[missed],
@@ -228,7 +240,7 @@ def make_heatmap_figure(summary: xr.Dataset, base: Mapping[str, Any]) -> Figure:
         which = np.argmin(filled, axis=-1)
         best = np.where(np.isfinite(filled.min(axis=-1)), filled.min(axis=-1), np.nan)
         panels = (
-            (axes[0, column], kurtosis, None, f"{HEATMAP_INDICATOR}"),
+            (axes[0, column], kurtosis, None, display_name(HEATMAP_INDICATOR)),
             (axes[1, column], best, which, "best indicator"),
         )
         for ax, grid, labels, what in panels:
@@ -240,7 +252,9 @@ def make_heatmap_figure(summary: xr.Dataset, base: Mapping[str, Any]) -> Figure:
                     text = "–"
                 else:
                     text = f"{value:.0f}" + (
-                        f"\n{names[labels[i, j]]}" if labels is not None else ""
+                        f"\n{display_name(names[labels[i, j]], signal)}"
+                        if labels is not None
+                        else ""
                     )
                 dark = steady[i, j] and not np.isnan(value) and value < 60
                 ax.text(
