@@ -299,39 +299,108 @@ def tooth_compliance(
     alpha1 = np.asarray(alpha1, dtype=float)
     alpha_start = profile.alpha_form if model.include_fillet else profile.alpha2
     tau_root = 0.0 if model.include_fillet else 1.0
-    tau_contact = _tau_of_involute(profile, -alpha1, alpha_start)
     healthy = crack_tip_x is None
     # Crack-only arrays keep the crack's shape (C, 1); contact arrays keep (A,).
     tip_x = np.asarray(np.inf if healthy else crack_tip_x, dtype=float)
     start = np.broadcast_to(np.asarray(crack_start_tau, dtype=float), tip_x.shape)
-    if healthy:
-        boundary = np.full(tip_x.shape, np.inf)
+    edges = _sub_interval_edges(profile, None if healthy else tip_x, start, tau_root, alpha_start)
+    crack = None if healthy else (start, tip_x, min_section_fraction)
+    beam = _ToothBeam.loaded_at(profile, alpha_start, alpha1, poisson_ratio, crack)
+    shape = np.broadcast_shapes(beam.tau_contact.shape, tip_x.shape)
+    bending = np.zeros(shape)
+    shear = np.zeros(shape)
+    axial = np.zeros(shape)
+    severed = np.zeros(shape, dtype=bool)
+    for k in range(edges.shape[-1] - 1):
+        for part in beam.integrals(edges[..., k], edges[..., k + 1], nodes):
+            bending += part[0]
+            shear += part[1]
+            axial += part[2]
+            severed |= part[3]
+    e_l = youngs_modulus * face_width
+    bending, shear, axial = bending / e_l, shear / e_l, axial / e_l
+    bending = np.where(severed, np.inf, bending)
+    if model.include_foundation:
+        foundation = foundation_compliance(profile, alpha1, youngs_modulus, face_width)
+    else:
+        foundation = np.zeros(shape)
+    return bending, shear, axial, foundation
+
+
+def _sub_interval_edges(
+    profile: ToothProfile,
+    tip_x: FloatArray | None,
+    start: FloatArray,
+    tau_root: float,
+    alpha_start: float,
+) -> FloatArray:
+    """Profile parameters bounding the integration's sub-intervals, per crack ``(C, 1, 5)``.
+
+    The root, the crack's start, its section boundary (where the line from the crack tip
+    parallel to the centre line meets the profile; beyond the tip for a healthy tooth,
+    ``tip_x`` ``None``), the fillet's end (tau = 1) and the tip (tau = 2), in order.
+    """
+    shape = start.shape
+    if tip_x is None:
+        boundary = np.full(shape, np.inf)
     else:
         boundary = _tau_at_half_thickness(profile, np.abs(tip_x), tau_root, alpha_start)
-    shape = np.broadcast_shapes(tau_contact.shape, tip_x.shape)
-    # Sub-interval edges: root, the crack's start, its section boundary, the fillet's end, tip.
-    breaks = np.sort(np.stack([start, boundary, np.ones(tip_x.shape)], axis=-1), axis=-1)
-    edges = np.concatenate(
-        [
-            np.full((*tip_x.shape, 1), tau_root),
-            np.clip(breaks, tau_root, 2.0),
-            np.full((*tip_x.shape, 1), 2.0),
-        ],
+    breaks = np.sort(np.stack([start, boundary, np.ones(shape)], axis=-1), axis=-1)
+    return np.concatenate(
+        [np.full((*shape, 1), tau_root), np.clip(breaks, tau_root, 2.0), np.full((*shape, 1), 2.0)],
         axis=-1,
     )
-    h_f, y_f, _ = _profile_points(profile, tau_contact, alpha_start, "involute")
-    cos1, sin1 = np.cos(alpha1), np.sin(alpha1)
-    e_l = youngs_modulus * face_width
-    # The lever arm of the section at height y is a - b y with y measured from the root
-    # circle: a = cos(alpha_1) y_F - sin(alpha_1) x_F, b = cos(alpha_1).
-    lever_a = cos1 * (y_f - profile.root_radius) - sin1 * h_f
-    lever_b = cos1
 
-    def sections(tau, weight, part):
-        h, y, dy = _profile_points(profile, tau, alpha_start, part)
+
+@dataclass(frozen=True)
+class _ToothBeam:
+    """A tooth as a cantilever of varying section loaded at the contacts alpha_1.
+
+    ``crack`` is ``(start, tip_x, min_section_fraction)`` of :func:`tooth_compliance`'s
+    cracks, or ``None`` for a healthy tooth.  The lever arm of the section at height y above
+    the root circle is a - b y with a = cos(alpha_1) y_F - sin(alpha_1) x_F (``lever_a``, the
+    contact at (x_F, y_F)) and b = cos(alpha_1).
+    """
+
+    profile: ToothProfile
+    alpha_start: float
+    tau_contact: FloatArray
+    cos1: FloatArray
+    sin1: FloatArray
+    lever_a: FloatArray
+    poisson_ratio: float
+    crack: tuple[FloatArray, FloatArray, float] | None
+
+    @classmethod
+    def loaded_at(
+        cls,
+        profile: ToothProfile,
+        alpha_start: float,
+        alpha1: FloatArray,
+        poisson_ratio: float,
+        crack: tuple[FloatArray, FloatArray, float] | None,
+    ) -> _ToothBeam:
+        """The beam of ``profile`` (from ``alpha_start``) loaded at each contact ``alpha1``."""
+        tau_contact = _tau_of_involute(profile, -alpha1, alpha_start)
+        h_f, y_f, _ = _profile_points(profile, tau_contact, alpha_start, "involute")
+        cos1, sin1 = np.cos(alpha1), np.sin(alpha1)
+        lever_a = cos1 * (y_f - profile.root_radius) - sin1 * h_f
+        return cls(profile, alpha_start, tau_contact, cos1, sin1, lever_a, poisson_ratio, crack)
+
+    def sections(self, tau: FloatArray, weight: FloatArray, part: str):
+        """Half thickness h, height above the root circle y, weighted dy and section at ``tau``.
+
+        The section is the crack-reduced thickness h + min(h, x_tip) above the crack's start
+        (floored at ``min_section_fraction`` 2 h once the crack is through the centre line),
+        infinite where nothing is left; the last value flags, per crack and contact, a
+        sub-interval with such an empty section (the tooth is severed).
+        """
+        profile = self.profile
+        h, y, dy = _profile_points(profile, tau, self.alpha_start, part)
         section = 2 * h
         empty = np.zeros(section.shape, dtype=bool)
-        if not healthy:
+        if self.crack is not None:
+            start, tip_x, min_section_fraction = self.crack
             cracked = tau >= start[..., None]
             reduced = h + np.minimum(h, tip_x[..., None])
             through = tip_x[..., None] < 0
@@ -340,43 +409,38 @@ def tooth_compliance(
             section = np.where(cracked, np.where(empty, np.inf, reduced), section)
         return h, y - profile.root_radius, weight * dy, section, np.any(empty, axis=-1)
 
-    bending = np.zeros(shape)
-    shear = np.zeros(shape)
-    axial = np.zeros(shape)
-    severed = np.zeros(shape, dtype=bool)
-    for k in range(edges.shape[-1] - 1):
-        lo, hi = edges[..., k], edges[..., k + 1]
+    def integrals(self, lo: FloatArray, hi: FloatArray, nodes: int):
+        """Bending, shear and axial integrals (times E L) and the severed flag on [lo, hi].
+
+        Yields one tuple for the sub-interval's part on the fillet (tau <= 1) and one for its
+        part on the involute up to the contact, unless it lies off the involute for every crack.
+        """
+        lever_a, lever_b = self.lever_a, self.cos1
         # On the fillet the contact enters only through the lever's coefficients: moments of
         # the crack's sections, (C, 1), then combined with the contact's (A,).
         tau, weight = _gauss_legendre(np.minimum(lo, 1), np.minimum(hi, 1), nodes)
-        h, y, wdy, section, empty = sections(tau, weight, "fillet")
+        h, y, wdy, section, empty = self.sections(tau, weight, "fillet")
         moments = [np.sum(wdy * y**j / section**3, axis=-1) for j in range(3)]
-        bending += 12 * (
+        bending = 12 * (
             lever_a**2 * moments[0] - 2 * lever_a * lever_b * moments[1] + lever_b**2 * moments[2]
         )
-        shear += np.sum(wdy / section, axis=-1) * 2.4 * (1 + poisson_ratio) * cos1**2
-        axial += np.sum(wdy / (2 * h), axis=-1) * sin1**2
-        severed |= empty
-        # On the involute, up to the contact: (C, A, nodes); a sub-interval that ends in the
-        # fillet for every crack adds nothing there.
+        yield self._with_shear_and_axial(bending, h, wdy, section, empty)
+        # On the involute, up to the contact: (C, A, nodes).
         if np.all(hi <= 1) or np.all(lo >= 2):
-            continue
-        upper = np.minimum(np.maximum(hi, 1), tau_contact)
+            return
+        upper = np.minimum(np.maximum(hi, 1), self.tau_contact)
         lower = np.minimum(np.maximum(lo, 1), upper)
         tau, weight = _gauss_legendre(lower, upper, nodes)
-        h, y, wdy, section, empty = sections(tau, weight, "involute")
+        h, y, wdy, section, empty = self.sections(tau, weight, "involute")
         lever = lever_a[..., None] - lever_b[..., None] * y
-        bending += np.sum(wdy * 12 * lever**2 / section**3, axis=-1)
-        shear += np.sum(wdy / section, axis=-1) * 2.4 * (1 + poisson_ratio) * cos1**2
-        axial += np.sum(wdy / (2 * h), axis=-1) * sin1**2
-        severed |= empty
-    bending, shear, axial = bending / e_l, shear / e_l, axial / e_l
-    bending = np.where(severed, np.inf, bending)
-    if model.include_foundation:
-        foundation = foundation_compliance(profile, alpha1, youngs_modulus, face_width)
-    else:
-        foundation = np.zeros(shape)
-    return bending, shear, axial, foundation
+        bending = np.sum(wdy * 12 * lever**2 / section**3, axis=-1)
+        yield self._with_shear_and_axial(bending, h, wdy, section, empty)
+
+    def _with_shear_and_axial(self, bending, h, wdy, section, empty):
+        """``bending``, the shear and axial integrals over the weighted sections, ``empty``."""
+        shear = np.sum(wdy / section, axis=-1) * 2.4 * (1 + self.poisson_ratio) * self.cos1**2
+        axial = np.sum(wdy / (2 * h), axis=-1) * self.sin1**2
+        return bending, shear, axial, empty
 
 
 def foundation_compliance(
