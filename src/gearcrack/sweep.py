@@ -341,48 +341,26 @@ def summary_dataset(
     labels = list(dict.fromkeys((r["signal"], r["indicator"]) for rows in detection for r in rows))
     signals = list(dict.fromkeys(signal for signal, _ in labels))
     names = list(dict.fromkeys(indicator for _, indicator in labels))
-    earliest = np.full(shape + (len(signals), len(names)), np.nan)
     trend_counts = [
         int(_cracked_trend(ds).sum()) for ds in indicators if ds.attrs.get("steady_state", 1)
     ]
-    n_levels = max(trend_counts, default=0)
-    change = np.full(shape + (len(signals), len(names), n_levels), np.nan)
-    levels = np.full(shape + (n_levels,), np.nan)
-    n_modes = max(len(m["natural_frequency"]) for m in modes)
-    natural = np.full(shape + (n_modes,), np.nan)
-    damping = np.full(shape + (n_modes,), np.nan)
-    mesh_frequency = np.full(shape, np.nan)
-    mesh_mode = np.full(shape, np.nan)
-    mesh_damping = np.full(shape, np.nan)
-    steady = np.ones(shape, dtype=bool)
+    sizes = {
+        "signal": len(signals),
+        "indicator": len(names),
+        "level": max(trend_counts, default=0),
+        "mode": max(len(m["natural_frequency"]) for m in modes),
+    }
+    arrays = _unfilled_summary(shape, sizes)
+    levels = np.full(shape + (sizes["level"],), np.nan)
     ids = np.empty(shape, dtype=object)
     for (point, index), rows, data, mode in zip(points, detection, indicators, modes, strict=True):
         at = tuple(index)
         ids[at] = point
-        steady[at] = bool(data.attrs.get("steady_state", 1))
-        for row in rows:
-            first = row["first_level_percent"]
-            if first not in (None, ""):
-                s, n = signals.index(row["signal"]), names.index(row["indicator"])
-                earliest[at + (s, n)] = float(first)
-        mesh_frequency[at] = mode["mesh_frequency"]
-        count = len(mode["natural_frequency"])
-        natural[at + (slice(0, count),)] = mode["natural_frequency"]
-        damping[at + (slice(0, count),)] = mode["damping_ratio"]
-        if mode["mesh_mode"] is not None:
-            mesh_mode[at] = mode["natural_frequency"][mode["mesh_mode"]]
-            mesh_damping[at] = mode["damping_ratio"][mode["mesh_mode"]]
-        if not steady[at]:
-            continue
-        trend = _cracked_trend(data)
-        values = data["indicator_change"].isel(crack_level=trend)
-        for s, signal in enumerate(signals):
-            for n, name in enumerate(names):
-                if signal in data["signal"] and name in data["indicator"]:
-                    series = values.sel(signal=signal, indicator=name).to_numpy()
-                    change[at + (s, n, slice(0, series.size))] = series
-        level_values = data["crack_level"].to_numpy()[trend]
-        levels[at + (slice(0, level_values.size),)] = level_values
+        arrays["steady_state"][at] = bool(data.attrs.get("steady_state", 1))
+        _place_detection(arrays["earliest_detection_level"], at, rows, signals, names)
+        _place_modes(arrays, at, mode)
+        if arrays["steady_state"][at]:
+            _place_trend(arrays["indicator_change"], levels, at, data, signals, names)
     coords = axis_coordinates(axes) | {
         "signal": ("signal", np.asarray(signals, dtype=object), {"long_name": "analysed signal"}),
         "indicator": ("indicator", np.asarray(names, dtype=object), {"long_name": "indicator"}),
@@ -393,65 +371,126 @@ def summary_dataset(
             {"units": "percent", "long_name": "crack level of the cracked trend levels"},
         ),
     }
-    return xr.Dataset(
+    variables = {
+        name: (dims + extra, arrays[name], attrs)
+        for name, (extra, attrs) in _SUMMARY_VARIABLES.items()
+    }
+    return xr.Dataset(variables, coords=coords)
+
+
+#: The variables of :func:`summary_dataset`: the dimensions they have beyond the sweep's axes,
+#: and their attributes.
+_SUMMARY_VARIABLES: dict[str, tuple[tuple[str, ...], dict[str, str]]] = {
+    "earliest_detection_level": (
+        ("signal", "indicator"),
         {
-            "earliest_detection_level": (
-                dims + ("signal", "indicator"),
-                earliest,
-                {
-                    "units": "percent",
-                    "long_name": "first crack level from which the indicator stays beyond its "
-                    "threshold (NaN: never detected)",
-                },
-            ),
-            "indicator_change": (
-                dims + ("signal", "indicator", "level"),
-                change,
-                {"units": "percent", "long_name": "indicator change from its reference"},
-            ),
-            "steady_state": (
-                dims,
-                steady,
-                {
-                    "long_name": "the model has a periodic steady state at every crack level "
-                    "(false: a parametric instability; no signals or indicators)",
-                },
-            ),
-            "mesh_frequency": (
-                dims,
-                mesh_frequency,
-                {"units": "Hz", "long_name": "mesh frequency"},
-            ),
-            "natural_frequency": (
-                dims + ("mode",),
-                natural,
-                {
-                    "units": "Hz",
-                    "long_name": "natural frequencies |lambda|/(2 pi) of the underdamped modes of "
-                    "the 6-DOF model at the healthy mean mesh stiffness",
-                },
-            ),
-            "damping_ratio": (
-                dims + ("mode",),
-                damping,
-                {"units": "1", "long_name": "damping ratio -Re(lambda)/|lambda| of those modes"},
-            ),
-            "mesh_mode_frequency": (
-                dims,
-                mesh_mode,
-                {
-                    "units": "Hz",
-                    "long_name": "natural frequency of the mode with the largest mesh deflection",
-                },
-            ),
-            "mesh_mode_damping_ratio": (
-                dims,
-                mesh_damping,
-                {"units": "1", "long_name": "damping ratio of that mode"},
-            ),
+            "units": "percent",
+            "long_name": "first crack level from which the indicator stays beyond its "
+            "threshold (NaN: never detected)",
         },
-        coords=coords,
-    )
+    ),
+    "indicator_change": (
+        ("signal", "indicator", "level"),
+        {"units": "percent", "long_name": "indicator change from its reference"},
+    ),
+    "steady_state": (
+        (),
+        {
+            "long_name": "the model has a periodic steady state at every crack level "
+            "(false: a parametric instability; no signals or indicators)",
+        },
+    ),
+    "mesh_frequency": ((), {"units": "Hz", "long_name": "mesh frequency"}),
+    "natural_frequency": (
+        ("mode",),
+        {
+            "units": "Hz",
+            "long_name": "natural frequencies |lambda|/(2 pi) of the underdamped modes of "
+            "the 6-DOF model at the healthy mean mesh stiffness",
+        },
+    ),
+    "damping_ratio": (
+        ("mode",),
+        {"units": "1", "long_name": "damping ratio -Re(lambda)/|lambda| of those modes"},
+    ),
+    "mesh_mode_frequency": (
+        (),
+        {
+            "units": "Hz",
+            "long_name": "natural frequency of the mode with the largest mesh deflection",
+        },
+    ),
+    "mesh_mode_damping_ratio": ((), {"units": "1", "long_name": "damping ratio of that mode"}),
+}
+
+
+def _unfilled_summary(shape: tuple[int, ...], sizes: Mapping[str, int]) -> dict[str, np.ndarray]:
+    """The arrays of :data:`_SUMMARY_VARIABLES` on a sweep's grid ``shape``, before any point.
+
+    NaN everywhere (``steady_state`` true); ``sizes`` gives the length of each further
+    dimension (signal, indicator, level, mode).
+    """
+    arrays = {
+        name: np.full(shape + tuple(sizes[dim] for dim in extra), np.nan)
+        for name, (extra, _) in _SUMMARY_VARIABLES.items()
+    }
+    arrays["steady_state"] = np.ones(shape, dtype=bool)
+    return arrays
+
+
+def _place_detection(
+    earliest: np.ndarray,
+    at: tuple[int, ...],
+    rows: Sequence[Mapping[str, Any]],
+    signals: Sequence[str],
+    names: Sequence[str],
+) -> None:
+    """Write a point's earliest detection levels [percent] (blank: never detected) at ``at``."""
+    for row in rows:
+        first = row["first_level_percent"]
+        if first not in (None, ""):
+            s, n = signals.index(row["signal"]), names.index(row["indicator"])
+            earliest[at + (s, n)] = float(first)
+
+
+def _place_modes(
+    arrays: Mapping[str, np.ndarray], at: tuple[int, ...], mode: Mapping[str, Any]
+) -> None:
+    """Write a point's mesh frequency, natural frequencies and damping ratios at ``at``.
+
+    Also the natural frequency and damping ratio of its mesh mode, if it has one.
+    """
+    arrays["mesh_frequency"][at] = mode["mesh_frequency"]
+    count = len(mode["natural_frequency"])
+    arrays["natural_frequency"][at + (slice(0, count),)] = mode["natural_frequency"]
+    arrays["damping_ratio"][at + (slice(0, count),)] = mode["damping_ratio"]
+    if mode["mesh_mode"] is not None:
+        arrays["mesh_mode_frequency"][at] = mode["natural_frequency"][mode["mesh_mode"]]
+        arrays["mesh_mode_damping_ratio"][at] = mode["damping_ratio"][mode["mesh_mode"]]
+
+
+def _place_trend(
+    change: np.ndarray,
+    levels: np.ndarray,
+    at: tuple[int, ...],
+    data: xr.Dataset,
+    signals: Sequence[str],
+    names: Sequence[str],
+) -> None:
+    """Write a steady point's indicator changes [percent] and crack levels [percent] at ``at``.
+
+    Only the cracked trend levels (:func:`_cracked_trend`), first to last; a signal or
+    indicator the point lacks stays NaN.
+    """
+    trend = _cracked_trend(data)
+    values = data["indicator_change"].isel(crack_level=trend)
+    for s, signal in enumerate(signals):
+        for n, name in enumerate(names):
+            if signal in data["signal"] and name in data["indicator"]:
+                series = values.sel(signal=signal, indicator=name).to_numpy()
+                change[at + (s, n, slice(0, series.size))] = series
+    level_values = data["crack_level"].to_numpy()[trend]
+    levels[at + (slice(0, level_values.size),)] = level_values
 
 
 def _cracked_trend(indicators: xr.Dataset) -> np.ndarray:
