@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -408,26 +409,9 @@ def stiffness_dataset(
         "min_section_fraction": min_section_fraction,
     }
     angle = cracks[0].angle
-    if model is None:
-        theta, grid = mesh_stiffness(pair, cracks, **options)
-        samples = _sample_stiffness(lambda c: mesh_stiffness(pair, c, **options), sample_cracks)
-
-        def case(crack):
-            return crack_case(pair, crack)
-
-        model_attrs = {
-            "stiffness_model": "thesis",
-            "q1_max": pair.q1_max(angle),
-            "case12_boundary_q1": pair.case12_boundary_q1(angle),
-            "case34_boundary_q2": pair.case34_boundary_q2(angle),
-            "full_crack_length": pair.full_crack_length(angle),
-            "tip_half_thickness": pair.tip_half_thickness,
-        }
-    else:
-        theta, grid = model.mesh_stiffness(cracks, **options)
-        samples = _sample_stiffness(lambda c: model.mesh_stiffness(c, **options), sample_cracks)
-        case = model.crack_case
-        model_attrs = model.crack_attrs(angle)
+    theta, grid, samples, case, model_attrs = _model_stiffness(
+        pair, cracks, sample_cracks, options, model
+    )
     stiffness_attrs = {"units": "N m-1", "long_name": "total effective mesh stiffness k_t"}
     return xr.Dataset(
         {
@@ -445,46 +429,93 @@ def stiffness_dataset(
                 {"units": "percent", "long_name": "crack level, (q1 + q2) / (2 q1_max)"},
             ),
             "theta": ("theta", theta, {"units": "rad", "long_name": "pinion angle theta_1"}),
-            "crack_id": (
-                "crack_level",
-                np.asarray(crack_ids),
-                {"long_name": "crack id: total crack length q1 + q2 in units of 0.1 micrometre"},
-            ),
-            "q1": (
-                "crack_level",
-                [c.q1 for c in cracks],
-                {"units": "m", "long_name": "crack length to the centre line q1"},
-            ),
-            "q2": (
-                "crack_level",
-                [c.q2 for c in cracks],
-                {"units": "m", "long_name": "crack length beyond the centre line q2"},
-            ),
-            "crack_case": (
-                "crack_level",
-                [case(c) for c in cracks],
-                {"units": "1", "long_name": "crack case of section 3.3 (0 healthy)"},
-            ),
-            "sample_q1": (
-                "sample_crack",
-                [c.q1 for c in sample_cracks],
-                {"units": "m", "long_name": "q1 of the sample crack"},
-            ),
-            "sample_q2": (
-                "sample_crack",
-                [c.q2 for c in sample_cracks],
-                {"units": "m", "long_name": "q2 of the sample crack"},
-            ),
-            "sample_case": (
-                "sample_crack",
-                [case(c) for c in sample_cracks],
-                {"units": "1", "long_name": "crack case of the sample crack"},
-            ),
+            **_crack_coordinates(crack_ids, cracks, sample_cracks, case),
         },
         attrs=_geometry_attributes(
             pair, angle, cracked_tooth, nodes, min_section_fraction, model_attrs
         ),
     )
+
+
+def _model_stiffness(
+    pair: GearPair,
+    cracks: list[Crack],
+    sample_cracks: list[Crack],
+    options: dict[str, int | float],
+    model,
+) -> tuple[FloatArray, FloatArray, FloatArray, Callable[[Crack], int], dict[str, float | str]]:
+    """k_t by the chosen stiffness model, with its crack cases and its own attributes.
+
+    Returns ``theta`` [rad], k_t (crack, theta) and k_t (sample crack, theta) [N/m] from
+    :func:`mesh_stiffness` (``model`` ``None``, the thesis's model) or ``model.mesh_stiffness``
+    with the keyword ``options``; the function giving a crack's case (section 3.3); and the
+    model's attributes of ``stiffness.nc`` (its name, q1_max and the crack's boundaries).
+    """
+    angle = cracks[0].angle
+    if model is not None:
+        theta, grid = model.mesh_stiffness(cracks, **options)
+        samples = _sample_stiffness(lambda c: model.mesh_stiffness(c, **options), sample_cracks)
+        return theta, grid, samples, model.crack_case, model.crack_attrs(angle)
+    theta, grid = mesh_stiffness(pair, cracks, **options)
+    samples = _sample_stiffness(lambda c: mesh_stiffness(pair, c, **options), sample_cracks)
+    model_attrs = {
+        "stiffness_model": "thesis",
+        "q1_max": pair.q1_max(angle),
+        "case12_boundary_q1": pair.case12_boundary_q1(angle),
+        "case34_boundary_q2": pair.case34_boundary_q2(angle),
+        "full_crack_length": pair.full_crack_length(angle),
+        "tip_half_thickness": pair.tip_half_thickness,
+    }
+    return theta, grid, samples, functools.partial(crack_case, pair), model_attrs
+
+
+def _crack_coordinates(
+    crack_ids: list[str],
+    cracks: list[Crack],
+    sample_cracks: list[Crack],
+    case: Callable[[Crack], int],
+) -> dict[str, tuple]:
+    """The per-crack coordinates of ``stiffness.nc``: ids, q1, q2 [m] and ``case`` of each.
+
+    For the study's crack levels (``crack_level``) and the sample cracks (``sample_crack``).
+    """
+    return {
+        "crack_id": (
+            "crack_level",
+            np.asarray(crack_ids),
+            {"long_name": "crack id: total crack length q1 + q2 in units of 0.1 micrometre"},
+        ),
+        "q1": (
+            "crack_level",
+            [c.q1 for c in cracks],
+            {"units": "m", "long_name": "crack length to the centre line q1"},
+        ),
+        "q2": (
+            "crack_level",
+            [c.q2 for c in cracks],
+            {"units": "m", "long_name": "crack length beyond the centre line q2"},
+        ),
+        "crack_case": (
+            "crack_level",
+            [case(c) for c in cracks],
+            {"units": "1", "long_name": "crack case of section 3.3 (0 healthy)"},
+        ),
+        "sample_q1": (
+            "sample_crack",
+            [c.q1 for c in sample_cracks],
+            {"units": "m", "long_name": "q1 of the sample crack"},
+        ),
+        "sample_q2": (
+            "sample_crack",
+            [c.q2 for c in sample_cracks],
+            {"units": "m", "long_name": "q2 of the sample crack"},
+        ),
+        "sample_case": (
+            "sample_crack",
+            [case(c) for c in sample_cracks],
+            {"units": "1", "long_name": "crack case of the sample crack"},
+        ),
+    }
 
 
 def _sample_stiffness(stiffness_of, sample_cracks: list[Crack]) -> FloatArray:
