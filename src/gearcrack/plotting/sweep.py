@@ -135,54 +135,16 @@ def make_detection_figure(summary: xr.Dataset, dim: str, base: Mapping[str, Any]
     )
     resonance = _resonance(summary, dim, chosen)
     indicators = [str(i) for i in summary["indicator"].to_numpy()]
+    unstable = ~summary["steady_state"].isel(chosen).to_numpy()
     for ax, signal in zip(axes.flat, signals, strict=False):
-        for n, indicator in enumerate(indicators):
-            levels = data.sel(signal=signal, indicator=indicator).to_numpy()
-            if np.all(np.isnan(levels)) and signal == "frequency_domain":
-                continue
-            if signal == "frequency_domain" and indicator != "fgp":
-                continue
-            color, marker = COLOURS[n % len(COLOURS)], MARKERS[n % len(MARKERS)]
-            ax.plot(x, levels, color=color, marker=marker, ms=4, lw=1.1, label=indicator)
-            missed = np.isnan(levels)
-            ax.plot(
-                x[missed],
-                np.full(missed.sum(), 100.0),
-                ls="none",
-                marker=marker,
-                mfc="none",
-                color=color,
-                ms=5,
-            )
-        if resonance is not None:
-            ax.axvline(
-                resonance, color="0.3", ls="--", lw=1, label="$f_m$ = mesh-mode natural frequency"
-            )
-        unstable = ~summary["steady_state"].isel(chosen).to_numpy()
-        ax.plot(
-            x[unstable],
-            np.full(unstable.sum(), 2.0),
-            ls="none",
-            marker="X",
-            ms=9,
-            color="C3",
-            label="no steady state (parametric instability)",
-        )
-        ax.set_title(SIGNAL_TITLES.get(signal, signal), loc="left")
-        ax.set_ylim(0, 104)
-        ax.set_ylabel("earliest detection [% crack]")
+        _detection_panel(ax, data, signal, indicators, x, resonance, unstable)
     for ax in axes.flat[len(signals) :]:
         ax.set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel(_axis_label(summary, dim))
         if labels is not None:
             ax.set_xticks(x, labels)
-    handles, names = [], []
-    for ax in axes.flat:
-        for handle, name in zip(*ax.get_legend_handles_labels(), strict=True):
-            if name not in names:
-                handles.append(handle)
-                names.append(name)
+    handles, names = _legend_entries(axes.flat)
     handles.append(plt.Line2D([], [], ls="none", marker="o", mfc="none", color="0.3"))
     names.append(f"{NOT_DETECTED} (drawn at 100 %)")
     fig.legend(handles, names, loc="outside lower center", ncols=min(len(names), 7))
@@ -192,6 +154,68 @@ def make_detection_figure(summary: xr.Dataset, dim: str, base: Mapping[str, Any]
         + (f"\n(at {where}, the grid value nearest the base study)" if where else "")
     )
     return fig
+
+
+def _detection_panel(
+    ax: Axes,
+    data: xr.DataArray,
+    signal: str,
+    indicators: list[str],
+    x: np.ndarray,
+    resonance: float | None,
+    unstable: np.ndarray,
+) -> None:
+    """One signal's panel: earliest detection level [%] of each indicator against ``x``.
+
+    ``data`` is the earliest detection level (signal, indicator, x); a not-detected point is an
+    open marker at 100 %, a point without steady state (``unstable``) a cross at 2 %, and
+    ``resonance`` (if any) a dashed line.  On the frequency-domain signal only FGP is drawn.
+    """
+    for n, indicator in enumerate(indicators):
+        levels = data.sel(signal=signal, indicator=indicator).to_numpy()
+        if np.all(np.isnan(levels)) and signal == "frequency_domain":
+            continue
+        if signal == "frequency_domain" and indicator != "fgp":
+            continue
+        color, marker = COLOURS[n % len(COLOURS)], MARKERS[n % len(MARKERS)]
+        ax.plot(x, levels, color=color, marker=marker, ms=4, lw=1.1, label=indicator)
+        missed = np.isnan(levels)
+        ax.plot(
+            x[missed],
+            np.full(missed.sum(), 100.0),
+            ls="none",
+            marker=marker,
+            mfc="none",
+            color=color,
+            ms=5,
+        )
+    if resonance is not None:
+        ax.axvline(
+            resonance, color="0.3", ls="--", lw=1, label="$f_m$ = mesh-mode natural frequency"
+        )
+    ax.plot(
+        x[unstable],
+        np.full(unstable.sum(), 2.0),
+        ls="none",
+        marker="X",
+        ms=9,
+        color="C3",
+        label="no steady state (parametric instability)",
+    )
+    ax.set_title(SIGNAL_TITLES.get(signal, signal), loc="left")
+    ax.set_ylim(0, 104)
+    ax.set_ylabel("earliest detection [% crack]")
+
+
+def _legend_entries(axes) -> tuple[list, list[str]]:
+    """The legend handles and labels of all ``axes``, each label once (first handle kept)."""
+    handles, names = [], []
+    for ax in axes:
+        for handle, name in zip(*ax.get_legend_handles_labels(), strict=True):
+            if name not in names:
+                handles.append(handle)
+                names.append(name)
+    return handles, names
 
 
 #: Heat-map rows: the thesis's central indicator, then the best indicator of the signal.
