@@ -271,18 +271,56 @@ def tooth_stiffness(
         Load per face width for the Hertzian width of the pressure distribution [N/m].
     """
     from scipy.sparse.linalg import splu  # noqa: PLC0415
-    from skfem import (  # noqa: PLC0415 (verification dependency)
-        FacetBasis,
-        Functional,
-        LinearForm,
-        MeshTri,
-        asm,
-        condense,
-    )
+    from skfem import condense  # noqa: PLC0415 (verification dependency)
 
     profile, pair = model.pinion, model.pair
     alpha1 = np.atleast_1d(np.asarray(alpha1, dtype=float))
     half_widths = np.array([hertz_half_width(model, a, load_per_width) for a in alpha1])
+    mesh = _loaded_gear_mesh(model, alpha1, half_widths, crack, spacing)
+    basis, stiffness_matrix = elasticity_matrix(
+        mesh, pair.youngs_modulus, pair.poisson_ratio, plane
+    )
+    facets = mesh.boundary_facets()
+    mid = mesh.p[:, mesh.facets[:, facets]].mean(axis=1)
+    clamped = facets[np.hypot(*mid) < profile.bore_radius * (1 + 1e-6)]
+    fixed = basis.get_dofs(clamped).all()
+    solver = None
+    k_values = []
+    for a1, b in zip(alpha1, half_widths, strict=True):
+        x_f, y_f, _ = profile.involute(np.array(-a1))
+        load = np.array([-math.cos(a1), -math.sin(a1)])
+        centre = np.array([float(x_f), float(y_f)])
+        near = facets[np.hypot(*(mid - centre[:, None])) < b + 4 * spacing]
+        f = _hertz_load_vector(basis, near, centre, b, load)
+        if solver is None:
+            reduced, _, _, interior = condense(stiffness_matrix, f, D=fixed)
+            solver = splu(reduced.tocsc())
+        _, rhs, _, interior = condense(stiffness_matrix, f, D=fixed)
+        u = np.zeros(basis.N)
+        u[interior] = solver.solve(rhs)
+        reading = np.array([[0.0], [profile.base_radius / math.cos(a1)]])
+        probe = basis.probes(reading)
+        ux, uy = probe @ u
+        k_values.append(pair.face_width / float(ux * load[0] + uy * load[1]))
+    return FEResult(np.array(k_values), mesh.p.shape[1], mesh.t.shape[1], spacing)
+
+
+def _loaded_gear_mesh(
+    model: FilletModel,
+    alpha1: FloatArray,
+    half_widths: FloatArray,
+    crack: Crack | None,
+    spacing: float,
+):
+    """The triangle mesh (``skfem.MeshTri``) of the pinion, refined where it is loaded.
+
+    Its outline has vertices at each load point alpha_1 and at the ends of its Hertzian
+    pressure zone (``half_widths`` [m] either side along the involute), and a slit along
+    ``crack`` from :meth:`FilletModel.crack_start` to its tip, if the crack has a length.
+    """
+    from skfem import MeshTri  # noqa: PLC0415 (verification dependency)
+
+    profile = model.pinion
     rb, a2 = profile.base_radius, profile.alpha2
     # Load points and the ends of their pressure zones as involute parameters (arc length
     # from the base circle r_b (a2 - alpha)^2 / 2).
@@ -297,43 +335,27 @@ def tooth_stiffness(
         slit = (np.array(model.crack_start()), np.array(model.crack_tip(crack)))
     outer, bore = gear_outline(profile, spacing, load_alpha=zone_alpha, mouth_s=mouth_s)
     points, cells = mesh_gear(outer, bore, slit, spacing)
-    mesh = MeshTri(points.T.copy(), cells.T.copy())
-    basis, stiffness_matrix = elasticity_matrix(
-        mesh, pair.youngs_modulus, pair.poisson_ratio, plane
-    )
-    element = basis.elem
-    facets = mesh.boundary_facets()
-    mid = mesh.p[:, mesh.facets[:, facets]].mean(axis=1)
-    clamped = facets[np.hypot(*mid) < profile.bore_radius * (1 + 1e-6)]
-    fixed = basis.get_dofs(clamped).all()
-    solver = None
-    k_values = []
-    for a1, b in zip(alpha1, half_widths, strict=True):
-        x_f, y_f, _ = profile.involute(np.array(-a1))
-        load = np.array([-math.cos(a1), -math.sin(a1)])
-        centre = np.array([float(x_f), float(y_f)])
-        near = facets[np.hypot(*(mid - centre[:, None])) < b + 4 * spacing]
-        facet_basis = FacetBasis(mesh, element, facets=near, intorder=8)
+    return MeshTri(points.T.copy(), cells.T.copy())
 
-        def pressure(x, centre=centre, b=b):
-            distance = np.hypot(x[0] - centre[0], x[1] - centre[1])
-            return np.sqrt(np.clip(1 - (distance / b) ** 2, 0, None))
 
-        @LinearForm
-        def traction(v, w, load=load, pressure=pressure):
-            return pressure(w.x) * (load[0] * v[0] + load[1] * v[1])
+def _hertz_load_vector(basis, facets, centre: FloatArray, half_width: float, load: FloatArray):
+    """Load vector of a unit resultant force (per unit thickness) in direction ``load``.
 
-        f = asm(traction, facet_basis)
-        total = asm(Functional(lambda w, pressure=pressure: pressure(w.x)), facet_basis)
-        f = f / total  # unit resultant force per unit thickness along the line of action
-        if solver is None:
-            reduced, _, _, interior = condense(stiffness_matrix, f, D=fixed)
-            solver = splu(reduced.tocsc())
-        _, rhs, _, interior = condense(stiffness_matrix, f, D=fixed)
-        u = np.zeros(basis.N)
-        u[interior] = solver.solve(rhs)
-        reading = np.array([[0.0], [rb / math.cos(a1)]])
-        probe = basis.probes(reading)
-        ux, uy = probe @ u
-        k_values.append(pair.face_width / float(ux * load[0] + uy * load[1]))
-    return FEResult(np.array(k_values), mesh.p.shape[1], mesh.t.shape[1], spacing)
+    Distributed over the boundary ``facets`` with the Hertzian (elliptic) pressure
+    sqrt(1 - (d / b)^2) at distance d from the contact ``centre`` [m], b = ``half_width``.
+    """
+    from skfem import FacetBasis, Functional, LinearForm, asm  # noqa: PLC0415
+
+    facet_basis = FacetBasis(basis.mesh, basis.elem, facets=facets, intorder=8)
+
+    def pressure(x):
+        distance = np.hypot(x[0] - centre[0], x[1] - centre[1])
+        return np.sqrt(np.clip(1 - (distance / half_width) ** 2, 0, None))
+
+    @LinearForm
+    def traction(v, w):
+        return pressure(w.x) * (load[0] * v[0] + load[1] * v[1])
+
+    f = asm(traction, facet_basis)
+    total = asm(Functional(lambda w: pressure(w.x)), facet_basis)
+    return f / total  # unit resultant force per unit thickness along the line of action
