@@ -125,8 +125,13 @@ def test_editing_shared_figure_code_reruns_its_importers_alone(workdir, module, 
     finally:
         path.write_text(original)
     figures = set(re.findall(r"Figure (fig_\w+) of study (\w+)", result.stdout))
-    assert figures == {(fig, study) for fig in importers for study in (STUDY, "thesis_ode15s")}
-    assert _planned_jobs(result) == {"figure": 2 * len(importers), "report": 2, "all": 1}
+    studies = config.load_yaml(workdir / "config/config.yaml")["studies"]
+    assert figures == {(fig, study) for fig in importers for study in studies}
+    assert _planned_jobs(result) == {
+        "figure": len(studies) * len(importers),
+        "report": len(studies),
+        "all": 1,
+    }
 
 
 def test_dynamics_edit_reruns_dynamics_and_after_not_stiffness(workdir):

@@ -583,12 +583,12 @@ def _record_problems(study: Study) -> tuple[list[str], list[str]]:
     errors, warnings = [], []
     if record.duration_s < 1 / f1:
         errors.append(
-            f"record.duration_s: {record.duration_s} s is shorter than one shaft revolution "
+            f"record.duration_s: {record.duration_s:g} s is shorter than one shaft revolution "
             f"(1/f1 = {1 / f1:.4g} s): a once-per-revolution crack would be missed"
         )
     if fm >= fs / 2:
         errors.append(
-            f"record.sample_rate_hz: {fs} Hz does not resolve the mesh frequency "
+            f"record.sample_rate_hz: {fs:g} Hz does not resolve the mesh frequency "
             f"f_m = {fm:.4g} Hz (Nyquist {fs / 2:.4g} Hz)"
         )
     errors += _residual_band_problems(study.settings.analysis, fm, f1, fs)

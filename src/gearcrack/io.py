@@ -20,6 +20,9 @@ from typing import Any
 
 import xarray as xr
 
+#: A rule log's lines: milliseconds since the job started, level, logger, message.
+LOG_FORMAT = "%(relativeCreated)7.0f ms  %(levelname)s  %(name)s: %(message)s"
+
 
 def rule_log(path: str | Path, name: str) -> logging.Logger:
     """A workflow script's logger, writing to its rule's log file ``path``.
@@ -34,7 +37,7 @@ def rule_log(path: str | Path, name: str) -> logging.Logger:
     logging.basicConfig(
         stream=stream,
         level=logging.INFO,
-        format="%(relativeCreated)7.0f ms  %(levelname)s  %(name)s: %(message)s",
+        format=LOG_FORMAT,
         force=True,
     )
     logging.captureWarnings(True)

@@ -6,12 +6,6 @@ wildcard_constraints:
     variable="[A-Za-z0-9_]+",
 
 
-def with_signal_variable(wildcards, sections):
-    """The study's settings with analysis.signal_variable the rule's variable."""
-    sections["analysis"]["signal_variable"] = wildcards.variable
-    return sections
-
-
 rule indicators_by_signal:
     input:
         signals="results/{study}/signals.nc",

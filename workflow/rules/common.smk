@@ -97,6 +97,12 @@ def study_settings(*sections, replace=None):
     return record
 
 
+def with_signal_variable(wildcards, sections):
+    """A study's settings with analysis.signal_variable the rule's variable (by_signal.smk)."""
+    sections["analysis"]["signal_variable"] = wildcards.variable
+    return sections
+
+
 def canonical(settings):
     """Settings with sorted keys: Snakemake compares params as text, so order must not matter."""
     return json.loads(json.dumps(settings, sort_keys=True))

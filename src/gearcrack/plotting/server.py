@@ -102,7 +102,10 @@ def _in_process(request: dict[str, Any]) -> int:
     import gc  # noqa: PLC0415
 
     gc.disable()
+    start = time.time()
     with open(request["log"], "w") as log, contextlib.redirect_stderr(log):
+        logger = _job_logger(log, start)
+        logger.info("%s from %s", request["figure"], ", ".join(sorted(request["inputs"].values())))
         try:
             render(request["figure"], request["inputs"], request["output"])
         except Exception:  # noqa: BLE001 (the job reports it through its log and status)
@@ -110,8 +113,30 @@ def _in_process(request: dict[str, Any]) -> int:
 
             traceback.print_exc()
             return 1
+        logger.info("wrote %s in %.2f s", request["output"], time.time() - start)
     gc.freeze()
     return 0
+
+
+def _job_logger(stream, start: float):
+    """The job's logger on its log ``stream``, in the rule logs' format.
+
+    Times count from ``start``, the job's; Python warnings go to the log too.
+    """
+    import logging  # noqa: PLC0415
+
+    from gearcrack import io  # noqa: PLC0415
+
+    def since_start(record: logging.LogRecord) -> bool:
+        record.relativeCreated = (record.created - start) * 1000
+        return True
+
+    handler = logging.StreamHandler(stream)
+    handler.setFormatter(logging.Formatter(io.LOG_FORMAT))
+    handler.addFilter(since_start)
+    logging.basicConfig(level=logging.INFO, handlers=[handler], force=True)
+    logging.captureWarnings(True)
+    return logging.getLogger("figure")
 
 
 def server_allowed() -> bool:
