@@ -4,7 +4,6 @@ import copy
 import doctest
 import os
 
-import numpy as np
 import pytest
 import xarray as xr
 import yaml
@@ -20,14 +19,14 @@ STUDY = "api_check"
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory, workflow_config):
-    """A small study (9 crack levels of the thesis gearbox) built by the workflow."""
+    """A small study (8 crack levels of the thesis gearbox) built by the workflow."""
     root = tmp_path_factory.mktemp("api")
     copy_working_tree(ROOT, root, skip=("tests/", "results/"))
     cfg = copy.deepcopy(workflow_config)
     settings = copy.deepcopy(cfg["study_settings"]["thesis"])
-    settings["crack"] |= {"q1_step_m": 1.0e-3, "q2_step_m": 1.0e-3, "extra_levels_percent": []}
+    settings["crack"] |= {"q1_step_m": 1.0e-3, "q2_step_m": 1.0e-3, "extra_levels_percent": [0.5]}
     settings["crack"]["sample_cracks_m"] = [[1.4e-3, 0]]
-    settings["analysis"]["baseline_levels_percent"] = [0, 12.8]
+    settings["analysis"]["baseline_levels_percent"] = [0, 0.5]
     settings["validation"] = {"against_thesis": False}
     settings["dynamics"]["levels_per_job"] = 4
     cfg["study_settings"] = {STUDY: settings}
@@ -40,7 +39,7 @@ def built(tmp_path_factory, workflow_config):
 
 
 def _assert_same_data(ours: xr.Dataset, workflow: xr.Dataset) -> None:
-    """Equal variables, coordinates and values; the provenance attributes equal too."""
+    """Bit for bit the same variables, coordinates and values, and provenance attributes."""
     xr.testing.assert_equal(ours, workflow)
     for key in ("study", "config_sha256", "settings_sections", "settings_sha256"):
         assert ours.attrs[key] == workflow.attrs[key], key
@@ -64,7 +63,7 @@ def test_indicators_of_all_levels_are_indicators_nc(built):
     root, study = built
     signals = study.simulate()
     workflow = xr.load_dataset(root / f"results/{STUDY}/signals.nc", engine="netcdf4")
-    xr.testing.assert_equal(signals, workflow)
+    _assert_same_data(signals, workflow)
     indicators = xr.load_dataset(root / f"results/{STUDY}/indicators.nc", engine="netcdf4")
     _assert_same_data(study.indicators(signals), indicators)
 
@@ -72,11 +71,14 @@ def test_indicators_of_all_levels_are_indicators_nc(built):
 def test_a_level_between_the_grid_levels(built):
     _, study = built
     grid = [level.percent for level in study.levels]
-    signals = study.simulate(crack_level=[grid[1], 20.0])
-    assert signals["crack_level"].to_numpy().tolist() == pytest.approx([grid[1], 20.0])
-    # A deeper crack moves the pinion more: the extra level lies beyond grid[1]'s response.
-    y1 = signals["y1"].to_numpy()
-    assert np.ptp(y1[1]) > np.ptp(y1[0])
+    below = max(p for p in grid if p < 20.0)
+    above = min(p for p in grid if p > 20.0)
+    signals = study.simulate(crack_level=[below, 20.0, above])
+    assert signals["crack_level"].to_numpy().tolist() == pytest.approx([below, 20.0, above])
+    # k_t falls as the crack grows: the extra level's mean stiffness lies between its
+    # neighbours' on the grid.
+    mean = signals["mesh_stiffness"].mean("time").to_numpy()
+    assert mean[0] > mean[1] > mean[2]
 
 
 @pytest.mark.parametrize("bad", [-1.0, 100.0, float("nan")])

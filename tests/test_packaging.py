@@ -58,7 +58,16 @@ def test_science_modules_import_no_workflow_tool():
 
 def test_core_dependencies_are_the_science_stack():
     core = {canonicalize_name(Requirement(r).name) for r in _project()["dependencies"]}
-    assert core == {"numpy", "scipy", "xarray", "netcdf4", "matplotlib", "pyyaml", "jsonschema"}
+    assert core == {
+        "numpy",
+        "scipy",
+        "xarray",
+        "netcdf4",
+        "matplotlib",
+        "pyyaml",
+        "jsonschema",
+        "threadpoolctl",
+    }
     workflow = _project()["optional-dependencies"]["workflow"]
     assert {canonicalize_name(Requirement(r).name) for r in workflow} == {
         "snakemake",

@@ -25,17 +25,36 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import xarray as xr
+from threadpoolctl import threadpool_limits
 
 from gearcrack import config, pipeline
 from gearcrack.settings import SECTIONS, ConfigError
 
 __all__ = ["DEFAULT_SETTINGS", "Study", "default_settings", "simulate"]
+
+
+def _one_blas_thread(method):
+    """Run ``method`` with BLAS on one thread, as every workflow job (``threads: 1``) runs.
+
+    A multi-threaded BLAS rounds the Fourier fits' least squares differently in the last bits,
+    which the periodic steady state carries into the signals (about 1e-11 relative); with one
+    thread the datasets equal the workflow's bit for bit.
+    """
+
+    @functools.wraps(method)
+    def limited(*args, **kwargs):
+        with threadpool_limits(limits=1, user_api="blas"):
+            return method(*args, **kwargs)
+
+    return limited
+
 
 # A study's stages, each with the settings sections its output depends on (itself and upstream).
 _STIFFNESS = ("gearbox", "crack", "stiffness")
@@ -119,10 +138,12 @@ class Study:
         where = f"settings of {path.name}"
         return cls(config.build_study(path.stem, config.study_settings(settings, where), gearbox))
 
+    @_one_blas_thread
     def stiffness(self) -> xr.Dataset:
         """``stiffness.nc``: k_t of every crack level and of the sample cracks (ch. 3)."""
         return self._stiffness(())
 
+    @_one_blas_thread
     def simulate(self, crack_level: float | Sequence[float] | None = None) -> xr.Dataset:
         """``signals.nc`` of some crack levels [percent] (default: every level of the study).
 
@@ -142,6 +163,7 @@ class Study:
         signals.attrs.update(settings.provenance())
         return signals
 
+    @_one_blas_thread
     def indicators(self, signals: xr.Dataset) -> xr.Dataset:
         """``indicators.nc`` of a study's signals (every level, as :meth:`simulate` gives them)."""
         settings = self.study.stage(_INDICATORS)

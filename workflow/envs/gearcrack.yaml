@@ -20,6 +20,7 @@ dependencies:
       - matplotlib==3.11.2
       - PyYAML==6.0.4
       - jsonschema==4.26.0
+      - threadpoolctl==3.8.0
       - papermill==2.7.0
       - nbconvert==7.18.0
       - nbformat==5.11.1
