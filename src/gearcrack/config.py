@@ -12,6 +12,7 @@ Entry points: :func:`load_workflow` (the Snakefile: every study ``config.yaml`` 
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import functools
 import json
@@ -460,8 +461,8 @@ def _check_points(name: str, points: list[Any]) -> tuple[list[Any], list[str], l
             problems.append(f"{where}: the same study as point {sw.describe_point(ids[point.id])}")
             continue
         ids[point.id] = point
-        found = schema_errors(point.settings, "config", "settings", "#/$defs/study")
-        found += schema_errors(point.gearbox, "gearbox", "gearbox")
+        found = _memo_schema_errors(point.settings, "config", "settings", "#/$defs/study")
+        found += _memo_schema_errors(point.gearbox, "gearbox", "gearbox")
         if found:
             problems += [f"{where}: {f}" for f in found]
             continue
@@ -485,6 +486,29 @@ def _check_points(name: str, points: list[Any]) -> tuple[list[Any], list[str], l
     total = len(points)
     warned = [f"sweep {name} ({n} of {total} points): {t}" for t, n in cautions.items()]
     return checked, problems, warned
+
+
+def _memo_schema_errors(
+    data: dict[str, Any], schema: str, source: str, pointer: str | None = None
+) -> list[str]:
+    """:func:`schema_errors` of ``data``, computed once per distinct content.
+
+    A sweep's points mostly share their settings (a gearbox axis leaves them equal) or their
+    gearbox (a settings axis): validating each distinct content once keeps a 1000-point sweep's
+    parse short, in the main process and in every cluster job, which parses the Snakefile too.
+    ``data`` is filled with the defaults as :func:`schema_errors` would.
+    """
+    key = (json.dumps(data, sort_keys=True, default=str), schema, source, pointer)
+    if key not in _SCHEMA_MEMO:
+        filled = copy.deepcopy(data)
+        _SCHEMA_MEMO[key] = (schema_errors(filled, schema, source, pointer), filled)
+    found, filled = _SCHEMA_MEMO[key]
+    data.clear()
+    data.update(copy.deepcopy(filled))
+    return list(found)
+
+
+_SCHEMA_MEMO: dict[tuple, tuple[list[str], dict[str, Any]]] = {}
 
 
 def _revolution_problems(study: Study, record: Mapping[str, Any]) -> list[str]:

@@ -146,6 +146,17 @@ def schema_errors(
         A JSON pointer into the schema to check ``data`` against a part of it, e.g.
             ``"#/$defs/study"`` for one study's settings; None for the whole schema.
     """
+    validator = _validator(schema, pointer)
+    messages = []
+    for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
+        where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
+        messages.append(f"{source}: {where}: {error.message}")
+    return messages
+
+
+@functools.cache
+def _validator(schema: str, pointer: str | None):
+    """A validator of a packaged schema (or a part of it) that fills defaults, built once."""
     import jsonschema  # noqa: PLC0415 (only needed when loading a configuration)
 
     whole = packaged_schema(schema)
@@ -160,12 +171,13 @@ def schema_errors(
                     instance.setdefault(key, copy.deepcopy(sub["default"]))
         yield from check_properties(validator, properties, instance, schema)
 
-    validator = jsonschema.validators.extend(base, {"properties": fill_defaults})(target)
-    messages = []
-    for error in sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.path))):
-        where = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-        messages.append(f"{source}: {where}: {error.message}")
-    return messages
+    return jsonschema.validators.extend(base, {"properties": fill_defaults})(target)
+
+
+@functools.cache
+def _type_hints(kind: type) -> dict[str, Any]:
+    """The resolved annotations of a settings dataclass, computed once per class."""
+    return typing.get_type_hints(kind)
 
 
 # --- the sections ------------------------------------------------------------------------------
@@ -326,7 +338,7 @@ class StageSettings:
     @classmethod
     def from_json(cls, study: str, sections: Mapping[str, Any]) -> StageSettings:
         """The typed sections of a stage's params (:meth:`StudySettings.sections_json`)."""
-        hints = typing.get_type_hints(StudySettings)
+        hints = _type_hints(StudySettings)
         typed: dict[str, Any] = {}
         for name, values in sections.items():
             if name == "gearbox":
@@ -383,7 +395,7 @@ def from_mapping(kind: type, data: Mapping[str, Any]) -> Any:
     ValueError
         If a key is missing or unknown (the schema check fills and rejects them first).
     """
-    hints = typing.get_type_hints(kind)
+    hints = _type_hints(kind)
     keys = {f.metadata.get("key", f.name): f for f in fields(kind)}
     unknown = set(data) - set(keys)
     missing = set(keys) - set(data)
@@ -434,7 +446,7 @@ def section(name: str, values: Mapping[str, Any] | None = None) -> Any:
     problems = schema_errors(data, "config", name, pointer)
     if problems:
         raise ConfigError("\n".join(problems))
-    return from_mapping(typing.get_type_hints(StudySettings)[name], data)
+    return from_mapping(_type_hints(StudySettings)[name], data)
 
 
 def provenance(name: str, content: Any) -> dict[str, str]:
