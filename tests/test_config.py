@@ -71,10 +71,11 @@ def test_thesis_warns_about_torques_example_does_not(workflow_config):
     cfg = copy.deepcopy(workflow_config)
     cfg["studies"] = ["thesis", "example_metric"]
     studies, warnings = config.load_workflow(cfg, ROOT)
-    assert set(studies) == {"thesis", "example_metric"}
-    torque = [w for w in warnings if "does not balance" in w]
-    assert len(torque) == 1 and torque[0].startswith("thesis:")
-    assert "decelerates" in torque[0]
+    # thesis's validation companions are loaded with it (built for its table), listed or not.
+    assert set(studies) == {"thesis", "example_metric", "thesis_ode15s", "thesis_fillet_foundation"}
+    torque = [w for w in warnings if "does not balance" in w and w.startswith("thesis:")]
+    assert len(torque) == 1 and "decelerates" in torque[0]
+    assert not [w for w in warnings if "does not balance" in w and w.startswith("example_")]
 
 
 # --- bad input: each case names the key path and the reason --------------------------------

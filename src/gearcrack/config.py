@@ -204,10 +204,12 @@ def load_workflow(
     problems: list[str] = []
     studies: dict[str, Study] = {}
     pending = [("studies", name) for name in workflow_config["studies"]]
+    attempted: set[str] = set()
     while pending:
         key, name = pending.pop(0)
-        if name in studies:
+        if name in attempted:
             continue
+        attempted.add(name)
         if name not in workflow_config["study_settings"]:
             known = ", ".join(sorted(workflow_config["study_settings"]))
             problems.append(
