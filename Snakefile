@@ -4,10 +4,19 @@
 #   snakemake -j2 -s path/to/Snakefile --directory D   (results in D/results/)
 from snakemake.utils import min_version
 
+from gearcrack import guards
+
 min_version("9")
 
 
-configfile: "config/config.yaml"
+# guards: config/config.yaml (and each --configfile) read by gearcrack.guards.read_yaml, the rule
+# the gearbox files are read by, with the --config overrides on top (replaces `configfile:`).
+guards.load_snakemake_config(
+    config,
+    "config/config.yaml",
+    workflow.config_settings.configfiles,
+    workflow.config_settings.config,
+)
 
 
 report: "workflow/report/workflow.rst"

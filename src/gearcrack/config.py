@@ -12,31 +12,12 @@ import dataclasses
 import functools
 import json
 import math
-import re
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from gearcrack import stiffness_models
+from gearcrack import guards, stiffness_models
 from gearcrack.geometry import GearPair, module_from_diametral_pitch
 from gearcrack.stiffness import Crack
-
-
-class _Loader(yaml.SafeLoader):
-    """YAML loader that reads 2.068e11 as a number (YAML 1.2), not as a string (YAML 1.1)."""
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
 
 
 class ConfigError(ValueError):
@@ -45,16 +26,11 @@ class ConfigError(ValueError):
 
 def load_yaml(path: str | Path) -> dict[str, Any]:
     """Read a YAML mapping, with a :class:`ConfigError` naming the file if it is not one."""
-    path = Path(path)
+    # guards: the one YAML rule (regular file, size cap, no tags, YAML 1.2, finite numbers).
     try:
-        data = yaml.load(path.read_text(), Loader=_Loader)  # noqa: S506 (safe loader)
-    except FileNotFoundError as err:
-        raise ConfigError(f"{path}: file not found") from err
-    except yaml.YAMLError as err:
-        raise ConfigError(f"{path}: not valid YAML ({err})") from err
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: expected a mapping of keys to values at the top level")
-    return data
+        return guards.read_yaml(path)
+    except guards.GuardError as err:
+        raise ConfigError(str(err)) from err
 
 
 def gear_pair(gearbox: dict[str, Any]) -> GearPair:

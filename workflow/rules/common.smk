@@ -7,6 +7,7 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from gearcrack import config as gc
+from gearcrack import guards
 from gearcrack import io as gio
 
 # A user's mistake is reported before any job runs: each problem with the file, the key and
@@ -18,7 +19,9 @@ try:
     SWEEPS = gc.load_sweeps(
         config, ".", Path(workflow.basedir).resolve() / "workflow/schemas", CONFIG_WARNINGS
     )
-except gc.ConfigError as error:
+    # guards: cross-field checks and memory / output-size estimates of every study and point.
+    guards.raise_problems(guards.workflow_problems(config, STUDIES, SWEEPS))
+except (gc.ConfigError, guards.GuardError) as error:
     sys.exit(f"Configuration error:\n{error}")
 # The points of sweeps with outputs: full are studies of their own.
 STUDIES |= {

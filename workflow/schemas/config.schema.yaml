@@ -26,6 +26,34 @@ properties:
     propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
     additionalProperties: {$ref: "#/$defs/sweep"}
     default: {}
+  limits:
+    description: >-
+      refuse, before any job runs, a configuration whose estimated job memory or total output
+      exceeds these (gearcrack.guards); GB are 10^9 bytes
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      job_memory_fraction:
+        description: largest estimated peak of one job, as a fraction of this machine's memory
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
+      job_memory_gb:
+        description: largest estimated peak of one job [GB] (e.g. a cluster node's); overrides
+        type: ["number", "null"]
+        exclusiveMinimum: 0
+        default: null
+      output_disk_fraction:
+        description: largest total output, as a fraction of the free disk space under results/
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
+      output_gb:
+        description: largest total output [GB]; overrides output_disk_fraction
+        type: ["number", "null"]
+        exclusiveMinimum: 0
+        default: null
 $defs:
   sweep:
     description: >-
