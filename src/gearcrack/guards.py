@@ -1,5 +1,4 @@
-"""Guards on a user's input, run before any job: YAML reading, finite numbers, cross-field
-checks and resource estimates.
+"""Guards on a user's input, run before any job: YAML, numbers, cross-field checks, resources.
 
 Everything here works on plain nested dicts, lists and numbers (no Snakemake, no model
 objects), so the checks are the same whichever layer builds the settings.  Each check returns
@@ -292,7 +291,8 @@ def _example_problems(examples: Sequence[float], levels: Sequence[float]) -> lis
         at = min(range(len(ordered)), key=lambda j: abs(ordered[j] - percent))
         nearest = ordered[at]
         neighbours = ordered[max(at - 1, 0) : at + 2]
-        spacing = max(b - a for a, b in itertools.pairwise(neighbours)) if len(neighbours) > 1 else 0
+        gaps = [b - a for a, b in itertools.pairwise(neighbours)]
+        spacing = max(gaps, default=0.0)
         rule = "examples are drawn at the nearest crack level"
         if abs(percent - nearest) > spacing + LEVEL_TOLERANCE_PERCENT:
             problems.append(
@@ -401,9 +401,12 @@ def mem_mb(rule: str, input_mb: float) -> int:
 
 
 def simulate_peak_mb(steps_per_revolution: float, level_samples: float) -> float:
-    """Peak of a simulation job [MB]: 111 MB + 3.5 kB per integration step over a revolution
-    (one level's step propagators) + 0.29 kB per recorded level-sample (12 states); measured
-    at 21 333-128 000 steps per revolution and 29 000-360 000 level-samples per job."""
+    """Peak of a simulation job [MB].
+
+    111 MB + 3.5 kB per integration step over a revolution (one level's step propagators)
+    + 0.29 kB per recorded level-sample (12 states); measured at 21 333-128 000 steps per
+    revolution and 29 000-360 000 level-samples per job.
+    """
     return 111 + 3.5e-3 * steps_per_revolution + 2.9e-4 * level_samples
 
 
@@ -544,8 +547,11 @@ def _gib(value: float) -> str:
 def resource_problems(
     sizes: Mapping[str, StudySize], memory_limit: float, output_limit: float
 ) -> list[str]:
-    """Errors for jobs whose estimated peak exceeds ``memory_limit`` and for a total output
-    above ``output_limit`` [bytes]; ``sizes`` by study name (the message's prefix)."""
+    """Errors for jobs whose estimated peak exceeds ``memory_limit``, and a too large output.
+
+    ``memory_limit`` and ``output_limit`` (the total of every study's files) in bytes;
+    ``sizes`` by study name (the messages' prefix).
+    """
     problems = []
     total = 0.0
     largest: list[tuple[float, str]] = []

@@ -7,7 +7,7 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from gearcrack import config as gc
-from gearcrack import guards
+from gearcrack import guards, provenance
 from gearcrack import io as gio
 
 # A user's mistake is reported before any job runs: each problem with the file, the key and
@@ -72,29 +72,7 @@ def all_targets():
 # The settings sections each stage's outputs depend on (themselves and upstream): their hash
 # is recorded in the outputs, and as params they make Snakemake rerun exactly the stages
 # downstream of a config edit.
-UPSTREAM = {
-    "stiffness": ("gearbox", "crack", "stiffness"),
-    "simulate": ("gearbox", "crack", "stiffness", "fourier", "dynamics", "record"),
-    "indicators": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-    ),
-    "noise": (
-        "gearbox",
-        "crack",
-        "stiffness",
-        "fourier",
-        "dynamics",
-        "record",
-        "analysis",
-        "noise",
-    ),
-}
+UPSTREAM = provenance.STAGE_SECTIONS  # guards: one table, also used to check inputs
 
 
 def stage_settings(stage):
@@ -293,12 +271,9 @@ def report_validation(wildcards):
 # mem_mb is 1.5 x the measured peak; runtime at least 10 x the slowest wall time, 5 min at least.
 # Where memory grows with the input, the peak is bounded by a line through the smallest peak
 # measured (fixed) rising as steeply as the steepest measurement (per_input), and
-# MB = 1.5 x (fixed + per_input x input MB).
-MEMORY_MARGIN = 1.5
-
-
-def _memory_mb(input, fixed_mb, per_input_mb):
-    return math.ceil(MEMORY_MARGIN * (fixed_mb + per_input_mb * input.size_mb))
+# MB = 1.5 x (fixed + per_input x input MB).  guards: the model lives in gearcrack.guards, which
+# also refuses, before any job runs, a study whose jobs would not fit in memory.
+MEMORY_MARGIN = guards.MEMORY_MARGIN
 
 
 def simulate_mem_mb(wildcards):
@@ -314,32 +289,32 @@ def simulation_mem_mb(study, levels):
     samples_per_revolution = record["sample_rate_hz"] / gc.shaft_frequency(study.gearbox)
     steps_per_revolution = samples_per_revolution * dynamics["steps_per_sample"]
     level_samples = levels * record["sample_rate_hz"] * record["duration_s"]
-    return math.ceil(MEMORY_MARGIN * (111 + 3.5e-3 * steps_per_revolution + 2.9e-4 * level_samples))
+    return guards.simulate_mem_mb(steps_per_revolution, level_samples)
 
 
 def gather_signals_mem_mb(wildcards, input):
     """Peak 119-231 MB for 6-85 MB of chunk files: 120 MB + 1.35 x input."""
-    return _memory_mb(input, fixed_mb=120, per_input_mb=1.35)
+    return guards.mem_mb("gather_signals", input.size_mb)
 
 
 def indicators_mem_mb(wildcards, input):
     """Peak 107-164 MB for 5-83 MB of signals: 107 MB + 0.7 x input."""
-    return _memory_mb(input, fixed_mb=107, per_input_mb=0.7)
+    return guards.mem_mb("indicators", input.size_mb)
 
 
 def noise_mem_mb(wildcards, input):
     """Peak 133-358 MB for 5-83 MB of signals: 133 MB + 3.0 x input."""
-    return _memory_mb(input, fixed_mb=133, per_input_mb=3.0)
+    return guards.mem_mb("noise", input.size_mb)
 
 
 def validation_mem_mb(wildcards, input):
     """Peak 140-325 MB for 20-88 MB of stiffness, signals, indicators: 140 MB + 2.1 x input."""
-    return _memory_mb(input, fixed_mb=140, per_input_mb=2.1)
+    return guards.mem_mb("validation", input.size_mb)
 
 
 def report_mem_mb(wildcards, input):
     """papermill + its kernel, peak 305-474 MB for 12-114 MB of inputs: 305 MB + 2.85 x input."""
-    return _memory_mb(input, fixed_mb=305, per_input_mb=2.85)
+    return guards.mem_mb("report", input.size_mb)
 
 
 def noise_runtime(wildcards, input):

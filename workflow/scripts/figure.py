@@ -22,9 +22,9 @@ import time  # noqa: E402
 from contextlib import ExitStack  # noqa: E402
 
 import matplotlib  # noqa: E402
-import xarray as xr  # noqa: E402
 
 from gearcrack import io  # noqa: E402
+from gearcrack.provenance import open_checked  # noqa: E402
 
 log = io.rule_log(snakemake.log[0], "figure")
 start = time.perf_counter()
@@ -33,7 +33,8 @@ figure = snakemake.params.figure
 module = importlib.import_module(f"gearcrack.plotting.{figure}")
 with ExitStack() as files:
     datasets = {
-        name: files.enter_context(xr.open_dataset(path, engine="netcdf4"))
+        # guards: refuses a foreign or corrupt input with a one-line message
+        name: files.enter_context(open_checked(path, snakemake.wildcards.study))
         for name, path in snakemake.input.items()
         if name not in ("code", "shared")
     }

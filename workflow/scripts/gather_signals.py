@@ -10,10 +10,14 @@ from contextlib import ExitStack
 import xarray as xr
 
 from gearcrack import io, pipeline
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "gather_signals")
 start = time.perf_counter()
-stiffness = xr.load_dataset(snakemake.input.stiffness, engine="netcdf4")
+# guards: refuses a foreign, stale or corrupt input with a one-line message
+stiffness = open_checked(
+    snakemake.input.stiffness, snakemake.params.study, snakemake.params.settings, load=True
+)
 provenance = io.provenance(snakemake.params.settings, snakemake.params.study)
 
 
@@ -37,7 +41,8 @@ def signal_chunks(chunks, attrs):
 
 with ExitStack() as files:
     chunks = [
-        files.enter_context(xr.open_dataset(path, engine="netcdf4"))
+        # guards: each chunk checked like the stiffness
+        files.enter_context(open_checked(path, snakemake.params.study, snakemake.params.settings))
         for path in snakemake.input.chunks
     ]
     # The attributes every chunk agrees on (xr.concat's combine_attrs="drop_conflicts").

@@ -6,9 +6,8 @@ Run by Snakemake (rule ``indicators``); the analysis settings arrive through
 
 import time
 
-import xarray as xr
-
 from gearcrack import analysis, io, pipeline
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "indicators")
 start = time.perf_counter()
@@ -16,7 +15,8 @@ params = snakemake.params
 settings = analysis.resolve_settings(params.analysis)
 provenance = io.provenance(params.settings, params.study)
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
-signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
+# guards: refuses a foreign, stale or corrupt input with a one-line message
+signals = open_checked(snakemake.input.signals, params.study, params.settings)
 log.info(
     "study %s: %s at %d crack levels; Method 1 removes %d mesh and %d shaft harmonics (%s)",
     params.study,

@@ -9,9 +9,8 @@ results do not depend on it.
 import math
 import time
 
-import xarray as xr
-
 from gearcrack import io, noise_study
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "noise")
 start = time.perf_counter()
@@ -19,7 +18,8 @@ params = snakemake.params
 settings = noise_study.resolve_settings(params.noise)
 provenance = io.provenance(params.settings, params.study)
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
-signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
+# guards: refuses a foreign, stale or corrupt input with a one-line message
+signals = open_checked(snakemake.input.signals, params.study, params.settings)
 log.info(
     "study %s: %d crack levels, SNR %s dB, %d realizations each (%s noise, seed %d), %d thread(s)",
     params.study,

@@ -5,15 +5,15 @@ Run by Snakemake (rule ``simulate``); all settings arrive through ``snakemake.pa
 
 import time
 
-import xarray as xr
-
 from gearcrack import io, pipeline
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "simulate")
 start = time.perf_counter()
 params = snakemake.params
 log.info("study %s, chunk %s", params.study, snakemake.wildcards.chunk)
-stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
+# guards: refuses a foreign, stale or corrupt input with a one-line message
+stiffness = open_checked(snakemake.input.stiffness, params.study, params.settings)
 chunk = pipeline.simulate_stage(
     params.gearbox, params.dynamics, params.fourier, params.record, stiffness, params.cracks
 )

@@ -6,9 +6,8 @@ Run by Snakemake (rule ``validation``); reads the study's (and the companion stu
 import time
 from pathlib import Path
 
-import xarray as xr
-
 from gearcrack import config, io, model_comparison, validation
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "validation")
 start = time.perf_counter()
@@ -16,17 +15,21 @@ STAGES = ("stiffness", "signals", "indicators")
 FAILED = ("quantity", "thesis", "ours", "unit")
 
 
-def results(prefix, settings):
+def results(prefix, settings, study):
     datasets = {
-        stage: xr.load_dataset(snakemake.input[prefix + stage], engine="netcdf4")
+        # guards: refuses a foreign or corrupt input with a one-line message
+        stage: open_checked(snakemake.input[prefix + stage], study, load=True)
         for stage in STAGES
     }
     return validation.study_results(**datasets, settings=settings)
 
 
 params = snakemake.params
-companion = results("companion_", params.companion_analysis) if params.companion else None
-rows = validation.validation_rows(results("", params.analysis), companion, params.companion)
+companion = (
+    results("companion_", params.companion_analysis, params.companion) if params.companion else None
+)
+ours = results("", params.analysis, params.study)
+rows = validation.validation_rows(ours, companion, params.companion)
 validation.write_csv(rows, snakemake.output.csv)
 validation.write_markdown(rows, snakemake.output.md, params.study)
 if params.stiffness_companion:
@@ -39,8 +42,8 @@ if params.stiffness_companion:
     section = model_comparison.comparison_markdown(
         pair,
         config.gearbox_model(params.gearbox, pair, params.dynamics),
-        xr.load_dataset(snakemake.input.stiffness, engine="netcdf4"),
-        xr.load_dataset(snakemake.input.fillet_stiffness, engine="netcdf4"),
+        open_checked(snakemake.input.stiffness, params.study, load=True),
+        open_checked(snakemake.input.fillet_stiffness, params.stiffness_companion, load=True),
         detections,
         params.stiffness_companion,
     )
