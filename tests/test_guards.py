@@ -1,0 +1,230 @@
+"""gearcrack.guards: the YAML reader, non-finite numbers, cross-field checks, resource limits."""
+
+import math
+import os
+
+import pytest
+import yaml
+
+from gearcrack import config, guards
+
+from .conftest import ROOT
+
+
+def write(tmp_path, text, name="x.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_yaml_12_floats_and_the_shipped_config_reads_as_snakemake_reads_it():
+    yte = pytest.importorskip("yte")
+    ours = guards.read_yaml(ROOT / "config/config.yaml", guards.INFINITY_ALLOWED)
+    with open(ROOT / "config/config.yaml") as handle:
+        snakemakes = yte.process_yaml(handle, require_use_yte=True)
+    assert ours == snakemakes
+    assert yaml.safe_load("a: 1e9")["a"] == "1e9"  # YAML 1.1, what guards avoids
+
+
+def test_yaml_12_float(tmp_path):
+    assert guards.read_yaml(write(tmp_path, "a: 1e9\nb: 2.068e11\n")) == {"a": 1e9, "b": 2.068e11}
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("a: !!python/object/apply:os.system [ls]\n", "x.yaml:1: the tag"),
+        ("a: 1\nb: !custom 3\n", "x.yaml:2: the tag !custom is not allowed"),
+        ("__use_yte__: true\na: 1\n", "__use_yte__: YAML templates are not supported"),
+        ("a: 1\nb: 2\na: 3\n", "x.yaml:3: not valid YAML: key 'a' appears twice (first on line 1)"),
+        ("a: [1, 2\n", "x.yaml:2: not valid YAML"),
+        ("- 1\n- 2\n", "expected a mapping"),
+        ("a: .nan\n", "x.yaml: a: NaN"),
+        ("a: {b: [1, -.inf]}\n", "x.yaml: a.b[1]: -inf is not allowed"),
+    ],
+)
+def test_yaml_errors_name_the_file_and_reason(tmp_path, text, expected):
+    with pytest.raises(guards.GuardError, match=None) as err:
+        guards.read_yaml(write(tmp_path, text))
+    assert expected in str(err.value)
+    assert str(tmp_path) in str(err.value)
+
+
+def test_merge_keys_may_be_overridden(tmp_path):
+    text = "base: &b {x: 1, y: 2}\nother:\n  <<: *b\n  y: 3\n"
+    assert guards.read_yaml(write(tmp_path, text))["other"] == {"x": 1, "y": 3}
+
+
+def test_alias_bomb_is_refused(tmp_path):
+    lines = ["a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]"]
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]" for i in range(1, 8)]
+    with pytest.raises(guards.GuardError, match="values after expanding aliases"):
+        guards.read_yaml(write(tmp_path, "\n".join(lines) + "\n"))
+
+
+def test_not_a_regular_file(tmp_path):
+    (tmp_path / "dir.yaml").mkdir()
+    with pytest.raises(guards.GuardError, match="dir.yaml: a directory"):
+        guards.read_yaml(tmp_path / "dir.yaml")
+    os.symlink("/dev/zero", tmp_path / "zero.yaml")
+    with pytest.raises(guards.GuardError, match="zero.yaml: not a regular file"):
+        guards.read_yaml(tmp_path / "zero.yaml")
+    with pytest.raises(guards.GuardError, match="missing.yaml: file not found"):
+        guards.read_yaml(tmp_path / "missing.yaml")
+
+
+def test_size_cap_and_encoding(tmp_path):
+    with pytest.raises(guards.GuardError, match="larger than 0 MiB"):
+        guards.read_yaml(write(tmp_path, "a: 1\n" * 100), max_bytes=100)
+    path = tmp_path / "latin.yaml"
+    path.write_bytes(b"a: \xe9\n")
+    with pytest.raises(guards.GuardError, match="not UTF-8"):
+        guards.read_yaml(path)
+
+
+def test_infinity_only_where_documented():
+    config_ = {
+        "study_settings": {"s": {"noise": {"snr_db": [20, math.inf]}, "x": {"y": math.inf}}},
+        "sweep_settings": {"w": {"grid": {"noise.snr_db": [[math.inf]], "record.a": [math.nan]}}},
+    }
+    problems = guards.nonfinite_problems(config_, "config", guards.INFINITY_ALLOWED)
+    assert problems == [
+        "config: study_settings.s.x.y: inf is not allowed here (only noise.snr_db and "
+        "noise.figure_snr_db take .inf, meaning no noise)",
+        "config: sweep_settings.w.grid.record.a[0]: NaN is not a number a setting can take",
+    ]
+
+
+def test_workflow_config_merges_files_then_overrides(tmp_path):
+    default = write(tmp_path, "a: {b: 1, c: 2}\nd: [1]\n", "default.yaml")
+    extra = write(tmp_path, "a: {c: 3}\n", "extra.yaml")
+    merged = guards.workflow_config(default, [extra], {"d": [2], "e": 1})
+    assert merged == {"a": {"b": 1, "c": 3}, "d": [2], "e": 1}
+    with pytest.raises(guards.GuardError, match="--config: a.b: NaN"):
+        guards.workflow_config(default, [], {"a": {"b": math.nan}})
+
+
+def test_load_snakemake_config_exits_with_the_message(tmp_path):
+    target = {"old": 1}
+    guards.load_snakemake_config(target, write(tmp_path, "a: 1\n"), [], {})
+    assert target == {"a": 1}
+    with pytest.raises(SystemExit, match="Configuration error:\n.*x.yaml:1: the tag"):
+        guards.load_snakemake_config({}, write(tmp_path, "a: !!python/none x\n"), [], {})
+
+
+LEVELS = [(0.0, 0.0, 0.0), (0.5, 0.039, 0.0), (25.0, 1.95, 0.0), (50.0, 3.9, 0.0)]
+LEVELS = [(p, q1 * 1e-3, q2) for p, q1, q2 in LEVELS]  # q1_max = 3.9 mm
+SETTINGS = {
+    "crack": {"q1_step_m": 1.95e-3},
+    "analysis": {"signal_variable": "y1", "baseline_levels_percent": [0, 0.5]},
+    "noise": {"snr_db": [20, 10], "figure_snr_db": 20, "example_levels_percent": [0, 25, 50]},
+    "validation": {"companion": "other"},
+    "also_analyse": ["y1_acceleration"],
+}
+
+
+def cross(**changes):
+    settings = {
+        key: dict(value) if isinstance(value, dict) else value for key, value in SETTINGS.items()
+    }
+    for dotted_key, value in changes.items():
+        section, key = dotted_key.split("__")
+        settings[section][key] = value
+    return guards.study_cross_problems(settings, LEVELS, ["s", "other"], guards.signal_variables())
+
+
+def test_consistent_settings_pass():
+    assert cross() == []
+
+
+@pytest.mark.parametrize(
+    ("change", "expected"),
+    [
+        ({"analysis__signal_variable": "y3"}, "analysis.signal_variable: 'y3' is not a variable"),
+        (
+            {"analysis__baseline_levels_percent": [0, 0.6]},
+            "analysis.baseline_levels_percent[1]: 0.6 % is not a crack level of the study "
+            "(nearest 0.5000 %)",
+        ),
+        ({"crack__q1_step_m": 3.9e-3}, "crack.q1_step_m: 0.0039 m is not smaller than q1_max"),
+        ({"validation__companion": "nobody"}, "validation.companion: 'nobody' is not defined"),
+        ({"noise__figure_snr_db": 15}, "noise.figure_snr_db: 15 dB is not one of noise.snr_db"),
+        (
+            {"noise__example_levels_percent": [0, 90]},
+            "noise.example_levels_percent[1]: 90 % is farther than one level spacing (25 %)",
+        ),
+        (
+            {"noise__example_levels_percent": [24, 26]},
+            "noise.example_levels_percent[1]: 26 % falls on the same crack level (25.0000 %)",
+        ),
+    ],
+)
+def test_cross_field_errors(change, expected):
+    problems = cross(**change)
+    assert len(problems) == 1
+    assert problems[0].startswith(expected), problems
+
+
+def test_only_healthy_level():
+    settings = {**SETTINGS, "noise": {}, "analysis": {}, "also_analyse": []}
+    problems = guards.study_cross_problems(settings, [(0.0, 0.0, 0.0)], ["s", "other"], ["y1"])
+    assert problems == ["crack: the grid holds the healthy level only; it needs cracked levels"]
+
+
+def test_memory_model_keeps_the_measured_lines():
+    # The values common.smk computed before the model moved here.
+    assert guards.mem_mb("noise", 83) == math.ceil(1.5 * (133 + 3.0 * 83))
+    assert guards.mem_mb("report", 114) == math.ceil(1.5 * (305 + 2.85 * 114))
+    assert guards.simulate_mem_mb(128_000, 360_000) == math.ceil(
+        1.5 * (111 + 3.5e-3 * 128_000 + 2.9e-4 * 360_000)
+    )
+
+
+@pytest.fixture(scope="module")
+def thesis():
+    cfg = config.load_yaml(ROOT / "config/config.yaml")
+    cfg["studies"] = ["thesis"]
+    studies, _ = config.load_workflow(cfg, ROOT)
+    return studies["thesis"]
+
+
+def thesis_size(thesis, section, key, value):
+    settings = {k: dict(v) if isinstance(v, dict) else v for k, v in thesis.settings.items()}
+    settings[section][key] = value
+    return guards.study_size(settings, len(thesis.levels), thesis.pair.n_pinion, 30.0)
+
+
+def test_thesis_study_fits_and_measured_sizes(thesis):
+    size = thesis_size(thesis, "record", "duration_s", 0.1)
+    assert guards.resource_problems({"thesis": size}, 1e9, 1e9) == []
+    files = guards.output_bytes(size)
+    # Measured thesis study: signals.nc 11.1 MB, stiffness.nc 2.9 MB (81 levels, 3800 angles).
+    assert files["signals.nc"] == pytest.approx(11.1e6, rel=0.15)
+    peaks = guards.job_peaks_mb(size)
+    assert 150 < peaks["simulate"] < 526 * 1.2  # the measured range of common.smk
+
+
+@pytest.mark.parametrize(
+    ("section", "key", "value", "rule"),
+    [
+        ("record", "duration_s", 1_000_000, "simulate"),
+        ("stiffness", "samples_per_mesh", 100_000_000, "stiffness"),
+        ("noise", "realizations", 10_000_000, "noise"),
+    ],
+)
+def test_known_bombs_are_refused(thesis, section, key, value, rule):
+    size = thesis_size(thesis, section, key, value)
+    problems = guards.resource_problems({"thesis": size}, 12e9, 30e9)
+    assert any(f"thesis: a {rule} job would need about" in p for p in problems), problems
+    assert any("the outputs would take about" in p for p in problems), problems
+
+
+def test_limits(tmp_path):
+    meminfo = write(tmp_path, "MemTotal:       1000 kB\nMemFree: 1 kB\n", "meminfo")
+    assert guards.machine_memory_bytes(meminfo) == 1000 * 1024
+    assert guards.machine_memory_bytes(tmp_path / "none") > 0  # os.sysconf
+    memory, output = guards.limits({"job_memory_gb": 2, "output_gb": 3}, tmp_path)
+    assert (memory, output) == (2e9, 3e9)
+    memory, output = guards.limits({"job_memory_fraction": 0.25}, tmp_path / "results")
+    assert memory == pytest.approx(0.25 * guards.machine_memory_bytes())
+    assert 0 < output < 1e15
