@@ -198,10 +198,12 @@ def test_thesis_study_fits_and_measured_sizes(thesis):
     size = thesis_size(thesis, "record", "duration_s", 0.1)
     assert guards.resource_problems({"thesis": size}, 1e9, 1e9) == []
     files = guards.output_bytes(size)
-    # Measured thesis study: signals.nc 11.1 MB, stiffness.nc 2.9 MB (81 levels, 3800 angles).
-    assert files["signals.nc"] == pytest.approx(11.1e6, rel=0.15)
-    peaks = guards.job_peaks_mb(size)
-    assert 150 < peaks["simulate"] < 526 * 1.2  # the measured range of common.smk
+    # Measured (this thesis study, 72 levels): signals.nc 9.98 MB, both chunk files 10.09 MB,
+    # stiffness.nc 2.36 MB; the simulation jobs (36 levels each) peaked at 195 and 197 MB.
+    assert files["signals.nc"] == pytest.approx(9.98e6, rel=0.05)
+    assert files["signals/*.nc"] == pytest.approx(10.09e6, rel=0.1)
+    assert files["stiffness.nc"] == pytest.approx(2.36e6, rel=0.05)
+    assert guards.job_peaks_mb(size)["simulate"] == pytest.approx(196, rel=0.05)
 
 
 @pytest.mark.parametrize(

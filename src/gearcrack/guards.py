@@ -603,19 +603,24 @@ def workflow_problems(
     """
     defined = list(config.get("study_settings", {}))
     variables = signal_variables()
+    # Where each study's messages point: (prefix, separator before the key), whole study or not.
     todo = {
-        f"config: study_settings.{name}" if name in defined else f"config: {name}": (study, True)
+        (f"config: study_settings.{name}", ".") if name in defined else (f"config: {name}", ": "): (
+            study,
+            True,
+        )
         for name, study in studies.items()
     }
     for name, sweep in sweeps.items():
         for point in sweep.points:
             if point.study.name not in studies:
-                todo[f"config: sweep_settings.{name}: point {point.id}"] = (point.study, False)
+                where = (f"config: sweep_settings.{name}: point {point.id}", ": ")
+                todo[where] = (point.study, False)
     problems, sizes = [], {}
-    for where, (study, full) in todo.items():
+    for (where, separator), (study, full) in todo.items():
         levels = [(lv.percent, lv.crack.q1, lv.crack.q2) for lv in study.levels]
         found = study_cross_problems(study.settings, levels, defined, variables)
-        problems += [f"{where}.{p}" for p in found]
+        problems += [f"{where}{separator}{p}" for p in found]
         size = study_size(
             study.settings,
             len(levels),
