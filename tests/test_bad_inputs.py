@@ -149,7 +149,6 @@ def replace_config_file(make):
         path = root / "config/config.yaml"
         path.unlink()
         make(path)
-        return None
 
     return edit
 
@@ -567,9 +566,13 @@ def test_corrupt_stiffness_says_how_to_rebuild(run_tree):
     """A truncated stiffness.nc (no inputs: Snakemake never rebuilds it by itself)."""
     stiffness = run_tree / f"results/{STUDY}/stiffness.nc"
     stiffness.write_bytes(stiffness.read_bytes()[:5000])
-    result = run_snakemake(run_tree, "-j2", "--forcerun", "simulate", *TARGETS)
+    for chunk in (run_tree / f"results/{STUDY}/signals").glob("*.nc"):
+        chunk.unlink()  # the simulation reruns (as after an edit of the dynamics settings)
+    result = run_snakemake(run_tree, "-j2", *TARGETS)
     refused(result, f"results/{STUDY}/stiffness.nc: corrupt (")
     assert "delete it (or run `snakemake -j2 --forcerun stiffness`) to rebuild it" in (
         result.stdout + result.stderr
     )
-    assert run_snakemake(run_tree, "-j2", "--forcerun", "stiffness", *TARGETS).returncode == 0
+    # The advice works.
+    stiffness.unlink()
+    assert run_snakemake(run_tree, "-j2", *TARGETS).returncode == 0
