@@ -47,7 +47,8 @@ def figure_job(figure: str, datasets: dict[str, xr.Dataset], directory: Path) ->
     """The PNG the workflow's figure job writes for ``datasets`` (saved as NetCDF first)."""
     inputs = []
     for name, dataset in datasets.items():
-        io.write_netcdf(dataset, directory / f"{name}.nc")
+        # The job checks that its inputs are the study's (gearcrack.provenance).
+        io.write_netcdf(dataset.assign_attrs(io.provenance({}, "test")), directory / f"{name}.nc")
         inputs.append(f"{name}={directory / f'{name}.nc'}")
     output, log = directory / f"{figure}_job.png", directory / f"{figure}.log"
     # Run in the repository root: RUNNER names the figure's code relative to it.  The style
