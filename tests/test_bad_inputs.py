@@ -576,3 +576,19 @@ def test_corrupt_stiffness_says_how_to_rebuild(run_tree):
     # The advice works.
     stiffness.unlink()
     assert run_snakemake(run_tree, "-j2", *TARGETS).returncode == 0
+
+
+def test_yaml_12_numbers_in_config_yaml_are_numbers(tree):
+    """1e4 is a number in config.yaml too (Snakemake's YAML 1.1 loader read a string)."""
+    root, digest = tree
+    saved = (root / "config/config.yaml").read_text()
+    assert "sample_rate_hz: 10000\n" in saved
+    try:
+        (root / "config/config.yaml").write_text(
+            saved.replace("sample_rate_hz: 10000\n", "sample_rate_hz: 1e4\n")
+        )
+        result = run_snakemake(root, "-n", *TARGETS)
+    finally:
+        restore(root, saved)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert results_digest(root) == digest
