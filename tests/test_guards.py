@@ -1,5 +1,6 @@
 """gearcrack.guards: the YAML reader, non-finite numbers, cross-field checks, resource limits."""
 
+import dataclasses
 import math
 import os
 
@@ -230,3 +231,14 @@ def test_limits(tmp_path):
     memory, output = guards.limits({"job_memory_fraction": 0.25}, tmp_path / "results")
     assert memory == pytest.approx(0.25 * guards.machine_memory_bytes())
     assert 0 < output < 1e15
+
+
+def test_a_sweep_points_job(thesis):
+    size = thesis_size(thesis, "record", "duration_s", 0.1)
+    point = dataclasses.replace(size, full=False)
+    assert set(guards.output_bytes(point)) == {"stiffness.nc", "signals.nc", "indicators.nc"}
+    (peak,) = guards.job_peaks_mb(point).values()
+    # sweep_common.smk's sweep_point_mem_mb is the margin times this.
+    signals_mb = 8 * 17 * 72 * 1000 / 1e6
+    expected = 111 + 3.5e-3 * 333.33 * 64 + 2.9e-4 * 72 * 1000 + 0.7 * signals_mb
+    assert peak == pytest.approx(expected, rel=1e-3)

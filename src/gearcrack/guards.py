@@ -473,10 +473,11 @@ def output_bytes(size: StudySize) -> dict[str, float]:
         "residuals.nc": 8.0 * 4 * level_samples * (1 + size.also_analyse),
         "indicators.nc": 8.0 * 1.5 * level_samples * (1 + size.also_analyse),
     }
-    if size.full:
-        sizes["noise.nc"] = (
-            8.0 * size.snrs * size.realizations * NOISE_SIGNALS * NOISE_INDICATORS * size.levels
-        )
+    if not size.full:  # a sweep point's job writes no chunks and keeps no residuals
+        return {k: sizes[k] for k in ("stiffness.nc", "signals.nc", "indicators.nc")}
+    sizes["noise.nc"] = (
+        8.0 * size.snrs * size.realizations * NOISE_SIGNALS * NOISE_INDICATORS * size.levels
+    )
     return sizes
 
 
@@ -484,16 +485,21 @@ def job_peaks_mb(size: StudySize) -> dict[str, float]:
     """Estimated peak memory of each of a study's jobs [MB] (the measured models)."""
     files = {name: value / 1e6 for name, value in output_bytes(size).items()}
     steps = size.samples_per_revolution * size.steps_per_sample
-    peaks = {
-        "stiffness": stiffness_peak_mb(size.angle_samples, size.levels + size.sample_cracks),
+    stiffness = stiffness_peak_mb(size.angle_samples, size.levels + size.sample_cracks)
+    if not size.full:
+        # sweep_point: every stage in one process, the simulation of all levels at once, then
+        # the indicators' 0.7 x the signals (sweep_common.smk, sweep_point_mem_mb).
+        simulation = simulate_peak_mb(steps, size.levels * size.record_samples)
+        per_input = PEAK_LINES_MB["indicators"][1]
+        return {"sweep_point": max(stiffness, simulation + per_input * files["signals.nc"])}
+    return {
+        "stiffness": stiffness,
         "simulate": simulate_peak_mb(steps, size.levels_per_job * size.record_samples),
         "gather_signals": _line("gather_signals", files["signals/*.nc"] + files["stiffness.nc"]),
         "indicators": _line("indicators", files["signals.nc"]),
-    }
-    if size.full:
         # The campaign also holds every realization's indicator values, ~3 copies at once.
-        peaks["noise"] = _line("noise", files["signals.nc"]) + 3 * files["noise.nc"]
-    return peaks
+        "noise": _line("noise", files["signals.nc"]) + 3 * files["noise.nc"],
+    }
 
 
 def _line(rule: str, input_mb: float) -> float:
@@ -558,7 +564,9 @@ def resource_problems(
     for name, size in sizes.items():
         files = output_bytes(size)
         total += sum(files.values())
-        largest += [(value, f"{name}: {file}") for file, value in files.items()]
+        largest += [
+            (value, f"{file} of {name.removeprefix('config: ')}") for file, value in files.items()
+        ]
         for rule, peak_mb in job_peaks_mb(size).items():
             if peak_mb * 1e6 > memory_limit:
                 problems.append(
@@ -569,9 +577,9 @@ def resource_problems(
     if total > output_limit:
         value, what = max(largest)
         problems.append(
-            f"config: the outputs would take about {_gib(total)} on disk (largest: {what}, "
-            f"{_gib(value)}), above the limit of {_gib(output_limit)} (limits.output_gb; "
-            "default half the free disk space)"
+            f"config: the outputs would take about {_gib(total)} on disk, above the limit of "
+            f"{_gib(output_limit)} (limits.output_gb / limits.output_disk_fraction); the "
+            f"largest: {what} ({_gib(value)})"
         )
     return problems
 
