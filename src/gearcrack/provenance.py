@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import logging
 import sys
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -147,12 +147,6 @@ def check_dataset(
         dataset.close()
         raise InputError(problems[0])
     return dataset
-
-
-def check_files(paths: Sequence[str | Path], study: str, settings=None) -> None:
-    """:func:`open_checked` of each of ``paths`` (closed again): only the check."""
-    for path in paths:
-        open_checked(path, study, settings).close()
 
 
 def _reason(err: BaseException) -> str:
