@@ -278,7 +278,9 @@ def load_study(config_path: str | Path, name: str, *, root: str | Path | None = 
     ConfigError
         Naming every problem of the configuration or the study.
     """
-    workflow_config = load_yaml(config_path)
+    from gearcrack import guards  # noqa: PLC0415
+
+    workflow_config = load_yaml(config_path, guards.INFINITY_ALLOWED)
     workflow_config["studies"] = [name]
     studies, _ = load_workflow(workflow_config, Path.cwd() if root is None else root)
     return studies[name]

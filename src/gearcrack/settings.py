@@ -100,14 +100,25 @@ _Loader.add_implicit_resolver(
 )
 
 
-def load_yaml(path: str | Path) -> dict[str, Any]:
-    """Read a YAML mapping, with a :class:`ConfigError` naming the file if it is not one."""
-    path = Path(path)
+def load_yaml(
+    path: str | Path, infinity_allowed: typing.Iterable[tuple[str, ...]] = ()
+) -> dict[str, Any]:
+    """Read a YAML settings file by the one rule of :func:`gearcrack.guards.read_yaml`.
+
+    A regular file of plain YAML 1.2 values (no tags, no templates, unique keys) whose numbers
+    are finite, except at the key patterns ``infinity_allowed``.
+
+    Raises
+    ------
+    ConfigError
+        Naming the file (and the line) and the reason.
+    """
+    from gearcrack import guards  # noqa: PLC0415 (guards imports no settings)
+
     try:
-        text = path.read_text()
-    except FileNotFoundError as err:
-        raise ConfigError(f"{path}: file not found") from err
-    return _mapping(text, str(path))
+        return guards.read_yaml(path, infinity_allowed)
+    except guards.GuardError as err:
+        raise ConfigError(str(err)) from None
 
 
 def _mapping(text: str, source: str) -> dict[str, Any]:

@@ -11,12 +11,13 @@ from pathlib import Path
 import xarray as xr
 
 from gearcrack import io, pipeline
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "gather_signals")
 start = time.perf_counter()
-stiffness = xr.load_dataset(snakemake.input.stiffness, engine="netcdf4")
 settings = StageSettings.from_json(snakemake.params.study, snakemake.params.settings)
+stiffness = open_checked(snakemake.input.stiffness, settings.study, settings, load=True)
 provenance = settings.provenance()
 
 
@@ -40,7 +41,7 @@ def signal_chunks(chunks, attrs):
 
 with ExitStack() as files:
     chunks = [
-        files.enter_context(xr.open_dataset(path, engine="netcdf4"))
+        files.enter_context(open_checked(path, settings.study, settings))
         for path in snakemake.input.chunks
     ]
     # The attributes every chunk agrees on (xr.concat's combine_attrs="drop_conflicts").

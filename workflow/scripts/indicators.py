@@ -9,9 +9,8 @@ through ``snakemake.params.settings`` (see :mod:`gearcrack.analysis`).
 
 import time
 
-import xarray as xr
-
 from gearcrack import analysis, io, pipeline
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "indicators")
@@ -21,7 +20,7 @@ stage = StageSettings.from_json(params.study, params.settings)
 settings = stage.analysis
 provenance = stage.provenance()
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
-signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
+signals = open_checked(snakemake.input.signals, params.study, stage)
 log.info(
     "study %s: %s at %d crack levels; Method 1 removes %d mesh and %d shaft harmonics (%s)",
     params.study,

@@ -8,9 +8,8 @@ Run by Snakemake (rule ``noise``); the noise and analysis settings arrive throug
 import math
 import time
 
-import xarray as xr
-
 from gearcrack import io, noise_study
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "noise")
@@ -19,7 +18,7 @@ params = snakemake.params
 stage = StageSettings.from_json(params.study, params.settings)
 provenance = stage.provenance()
 # Lazily: only the analysed signal (y1 by default) is read, not all 19 variables.
-signals = xr.open_dataset(snakemake.input.signals, engine="netcdf4")
+signals = open_checked(snakemake.input.signals, params.study, stage)
 log.info(
     "study %s: %d crack levels, SNR %s dB, %d realizations each (%s noise, seed %d), %d thread(s)",
     params.study,

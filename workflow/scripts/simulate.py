@@ -5,9 +5,8 @@ Run by Snakemake (rule ``simulate``); the settings arrive through ``snakemake.pa
 
 import time
 
-import xarray as xr
-
 from gearcrack import io, pipeline
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "simulate")
@@ -15,7 +14,7 @@ start = time.perf_counter()
 params = snakemake.params
 settings = StageSettings.from_json(params.study, params.settings)
 log.info("study %s, chunk %s", params.study, snakemake.wildcards.chunk)
-stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
+stiffness = open_checked(snakemake.input.stiffness, params.study, settings)
 chunk = pipeline.simulate_stage(
     settings.gearbox,
     settings.dynamics,

@@ -4,16 +4,15 @@ Run by Snakemake (rule ``sweep_modes``) for the points of sweeps with ``outputs:
 whose other stages the study rules build.
 """
 
-import xarray as xr
-
 from gearcrack import io, pipeline
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "sweep_modes")
 
 params = snakemake.params
 settings = StageSettings.from_json(params.study, params.settings)
-stiffness = xr.open_dataset(snakemake.input.stiffness, engine="netcdf4")
+stiffness = open_checked(snakemake.input.stiffness, params.study, settings)
 modes = pipeline.modes_stage(settings.gearbox, settings.dynamics, stiffness)
 modes.attrs.update(settings.provenance())
 io.write_netcdf(modes, snakemake.output[0])

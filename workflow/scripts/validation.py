@@ -6,9 +6,8 @@ Run by Snakemake (rule ``validation``); reads the study's (and the companion stu
 import time
 from pathlib import Path
 
-import xarray as xr
-
 from gearcrack import config, io, model_comparison, validation
+from gearcrack.provenance import open_checked
 from gearcrack.settings import StageSettings
 
 log = io.rule_log(snakemake.log[0], "validation")
@@ -17,22 +16,25 @@ STAGES = ("stiffness", "signals", "indicators", "indicators_thesis_variant")
 FAILED = ("quantity", "thesis", "ours", "unit")
 
 
-def results(prefix, settings):
+def results(prefix, stage_settings):
+    """The validation's numbers of a study (ours, or the companion's with ``companion_``)."""
     datasets = {
-        stage: xr.load_dataset(snakemake.input[prefix + stage], engine="netcdf4")
+        stage: open_checked(
+            snakemake.input[prefix + stage], stage_settings.study, stage_settings, load=True
+        )
         for stage in STAGES
     }
-    return validation.study_results(**datasets, settings=settings)
+    return validation.study_results(**datasets, settings=stage_settings.analysis)
 
 
 params = snakemake.params
 settings = StageSettings.from_json(params.study, params.settings)
-analysis = settings.analysis
 companion = None
 if params.companion:
-    companion_analysis = StageSettings.from_json(params.companion, params.companion_settings)
-    companion = results("companion_", companion_analysis.analysis)
-rows = validation.validation_rows(results("", analysis), companion, params.companion)
+    companion = results(
+        "companion_", StageSettings.from_json(params.companion, params.companion_settings)
+    )
+rows = validation.validation_rows(results("", settings), companion, params.companion)
 validation.write_csv(rows, snakemake.output.csv)
 validation.write_markdown(rows, snakemake.output.md, params.study)
 if params.stiffness_companion:
@@ -45,8 +47,8 @@ if params.stiffness_companion:
     section = model_comparison.comparison_markdown(
         pair,
         config.gearbox_model(settings.gearbox, pair, settings.dynamics),
-        xr.load_dataset(snakemake.input.stiffness, engine="netcdf4"),
-        xr.load_dataset(snakemake.input.fillet_stiffness, engine="netcdf4"),
+        open_checked(snakemake.input.stiffness, params.study, settings, load=True),
+        open_checked(snakemake.input.fillet_stiffness, params.stiffness_companion, load=True),
         detections,
         params.stiffness_companion,
     )
