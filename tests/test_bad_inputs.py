@@ -10,6 +10,7 @@ runs.  Last, stage scripts refuse a foreign, stale or corrupt input of a real ru
 
 import copy
 import hashlib
+import json
 import os
 import shutil
 from pathlib import Path
@@ -557,9 +558,13 @@ def test_stale_signals_are_refused(run_tree):
     """A signals.nc of other settings (e.g. restored from a backup) and touched."""
     signals = run_tree / f"results/{STUDY}/signals.nc"
     with netCDF4.Dataset(signals, "a") as data:
-        data.config_sha256 = "0" * 64
+        hashes = json.loads(data.settings_sha256)
+        hashes["record"] = "0" * 64
+        data.settings_sha256 = json.dumps(hashes, sort_keys=True)
     result = run_snakemake(run_tree, "-j2", *TARGETS)
-    refused(result, f"results/{STUDY}/signals.nc: made with other settings than study {STUDY}'s")
+    refused(
+        result, f"results/{STUDY}/signals.nc: made with other record settings than study {STUDY}'s"
+    )
 
 
 def test_corrupt_stiffness_says_how_to_rebuild(run_tree):
