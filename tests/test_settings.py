@@ -6,6 +6,7 @@ import typing
 from pathlib import Path
 
 import pytest
+import yaml
 
 from gearcrack import config, settings
 
@@ -78,7 +79,7 @@ def test_job_chunking_changes_no_settings_and_no_hash(tmp_path):
     chunked = copy.deepcopy(cfg)
     chunked["study_settings"]["thesis"]["dynamics"]["levels_per_job"] = 5
     path = tmp_path / "config.yaml"
-    path.write_text(settings.yaml.safe_dump(chunked))
+    path.write_text(yaml.safe_dump(chunked))
     a = config.load_study(ROOT / "config/config.yaml", "thesis", root=ROOT)
     b = config.load_study(path, "thesis", root=ROOT)
     assert b.settings.dynamics.levels_per_job == 5 != a.settings.dynamics.levels_per_job
@@ -121,6 +122,6 @@ def test_load_study_needs_no_listing(tmp_path):
     cfg = settings.load_yaml(ROOT / "config/config.yaml")
     cfg["studies"] = ["thesis"]
     path = Path(tmp_path) / "config.yaml"
-    path.write_text(settings.yaml.safe_dump(cfg))
+    path.write_text(yaml.safe_dump(cfg))
     study = config.load_study(path, "example_metric", root=ROOT)
     assert study.name == "example_metric" and study.pair.n_pinion == 25

@@ -122,14 +122,7 @@ def read_yaml(
         text = raw.decode("utf-8")
     except UnicodeDecodeError as err:
         raise GuardError(f"{path}: not UTF-8 text (byte {err.start})") from err
-    try:
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 (a SafeLoader)
-    except yaml.MarkedYAMLError as err:
-        raise GuardError(_yaml_message(path, err)) from err
-    except yaml.YAMLError as err:
-        raise GuardError(f"{path}: not valid YAML ({err})") from err
-    if not isinstance(data, dict):
-        raise GuardError(f"{path}: expected a mapping of keys to values at the top level")
+    data = parse_yaml(text, path)
     if "__use_yte__" in data:
         raise GuardError(
             f"{path}: __use_yte__: YAML templates are not supported (Snakemake would run "
@@ -142,6 +135,25 @@ def read_yaml(
     problems = nonfinite_problems(data, str(path), infinity_allowed)
     if problems:
         raise GuardError("\n".join(problems))
+    return data
+
+
+def parse_yaml(text: str, source: str | Path) -> dict[str, Any]:
+    """The YAML mapping of ``text`` (from ``source``): safe, YAML 1.2 floats, unique keys.
+
+    Raises
+    ------
+    GuardError
+        Naming ``source`` (and the line) and the reason.
+    """
+    try:
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 (a SafeLoader)
+    except yaml.MarkedYAMLError as err:
+        raise GuardError(_yaml_message(Path(source), err)) from err
+    except yaml.YAMLError as err:
+        raise GuardError(f"{source}: not valid YAML ({err})") from err
+    if not isinstance(data, dict):
+        raise GuardError(f"{source}: expected a mapping of keys to values at the top level")
     return data
 
 

@@ -24,7 +24,6 @@ import copy
 import functools
 import hashlib
 import json
-import re
 import subprocess
 import types
 import typing
@@ -33,8 +32,6 @@ from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any, Literal
-
-import yaml
 
 from gearcrack import __version__
 
@@ -84,22 +81,6 @@ class ConfigError(ValueError):
 
 
 # --- YAML and schemas --------------------------------------------------------------------------
-class _Loader(yaml.SafeLoader):
-    """YAML loader that reads 2.068e11 as a number (YAML 1.2), not as a string (YAML 1.1)."""
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
-)
-
-
 def load_yaml(
     path: str | Path, infinity_allowed: typing.Iterable[tuple[str, ...]] = ()
 ) -> dict[str, Any]:
@@ -121,21 +102,13 @@ def load_yaml(
         raise ConfigError(str(err)) from None
 
 
-def _mapping(text: str, source: str) -> dict[str, Any]:
-    try:
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 (a safe loader)
-    except yaml.YAMLError as err:
-        raise ConfigError(f"{source}: not valid YAML ({err})") from err
-    if not isinstance(data, dict):
-        raise ConfigError(f"{source}: expected a mapping of keys to values at the top level")
-    return data
-
-
 @functools.cache
 def packaged_schema(name: str) -> dict[str, Any]:
     """The packaged schema ``gearcrack/schemas/{name}.schema.yaml``."""
+    from gearcrack import guards  # noqa: PLC0415 (guards imports no settings)
+
     text = (resources.files("gearcrack") / "schemas" / f"{name}.schema.yaml").read_text()
-    return _mapping(text, f"gearcrack/schemas/{name}.schema.yaml")
+    return guards.parse_yaml(text, f"gearcrack/schemas/{name}.schema.yaml")
 
 
 def schema_errors(
