@@ -43,6 +43,7 @@ and with ``include_foundation=False`` the body is rigid: both off, this is the t
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -54,14 +55,12 @@ from numpy.typing import NDArray
 from gearcrack.geometry import GearPair
 from gearcrack.profile import ToothProfile
 from gearcrack.stiffness import (
-    CRACK_BATCH,
     Crack,
     _gauss_legendre,
-    assemble_mesh_stiffness,
-    contact_alpha1,
     gear_alpha1,
     hertz_stiffness,
 )
+from gearcrack.stiffness import mesh_stiffness as thesis_mesh_stiffness
 
 FloatArray = NDArray[np.float64]
 
@@ -523,27 +522,18 @@ def pair_stiffness(
 
 
 def mesh_stiffness(
-    model: FilletModel,
-    cracks: list[Crack],
-    *,
-    samples_per_mesh: int = 200,
-    cracked_tooth: int = 0,
-    nodes: int = 48,
-    min_section_fraction: float = 0.0,
+    model: FilletModel, cracks: list[Crack], *, min_section_fraction: float = 0.0, **options
 ) -> tuple[FloatArray, FloatArray]:
-    """k_t over one pinion revolution, as :func:`gearcrack.stiffness.mesh_stiffness` [N/m]."""
-    contact = contact_alpha1(model.pair, samples_per_mesh)
-    healthy = pair_stiffness(model, contact, nodes=nodes)[0]
-    cracked = np.vstack(
-        [
-            pair_stiffness(
-                model,
-                contact,
-                cracks[i : i + CRACK_BATCH],
-                nodes=nodes,
-                min_section_fraction=min_section_fraction,
-            )
-            for i in range(0, len(cracks), CRACK_BATCH)
-        ]
+    """k_t over one pinion revolution, as :func:`gearcrack.stiffness.mesh_stiffness` [N/m].
+
+    ``options`` are that function's (``samples_per_mesh``, ``cracked_tooth``, ``nodes``); the
+    tooth pair is this model's :func:`pair_stiffness`, and the sections are not clipped by
+    default (``min_section_fraction`` 0).
+    """
+    return thesis_mesh_stiffness(
+        model.pair,
+        cracks,
+        min_section_fraction=min_section_fraction,
+        tooth_pair=functools.partial(pair_stiffness, model),
+        **options,
     )
-    return assemble_mesh_stiffness(model.pair, healthy, cracked, samples_per_mesh, cracked_tooth)

@@ -292,6 +292,7 @@ def mesh_stiffness(
     cracked_tooth: int = 0,
     nodes: int = 48,
     min_section_fraction: float = DEFAULT_MIN_SECTION_FRACTION,
+    tooth_pair: Callable[..., FloatArray] | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """Total mesh stiffness k_t over one pinion revolution (eqs 3.22, 3.49) [N/m].
 
@@ -301,6 +302,11 @@ def mesh_stiffness(
     C_r 2 pi / N1, with alpha_1 growing from :attr:`GearPair.alpha1_start` at the rate of the
     pinion rotation.  The crack sits on tooth ``cracked_tooth``.
 
+    ``tooth_pair(pinion_alpha1, cracks=None, *, nodes, min_section_fraction)`` gives the
+    stiffness of one meshing tooth pair, (C, A) [N/m]; ``None`` is this module's
+    :func:`pair_stiffness` of ``pair`` (another stiffness model passes its own, e.g.
+    :func:`gearcrack.fillet_stiffness.mesh_stiffness`).
+
     Returns
     -------
     theta
@@ -308,14 +314,15 @@ def mesh_stiffness(
     stiffness
         Shape ``(len(cracks), theta.size)`` [N/m].
     """
+    if tooth_pair is None:
+        tooth_pair = functools.partial(pair_stiffness, pair)
     contact = contact_alpha1(pair, samples_per_mesh)
-    healthy = pair_stiffness(pair, contact, nodes=nodes)[0]
+    healthy = tooth_pair(contact, nodes=nodes)[0]
     # Cracks in batches: the quadrature arrays are (batch, contact samples, nodes), so memory
     # stays bounded however many crack levels a study has.
     cracked = np.vstack(
         [
-            pair_stiffness(
-                pair,
+            tooth_pair(
                 contact,
                 cracks[i : i + CRACK_BATCH],
                 nodes=nodes,
@@ -479,42 +486,59 @@ def _crack_coordinates(
 
     For the study's crack levels (``crack_level``) and the sample cracks (``sample_crack``).
     """
+    study = ("q1", "q2", "crack_case")
+    study_names = (
+        "crack length to the centre line q1",
+        "crack length beyond the centre line q2",
+        "crack case of section 3.3 (0 healthy)",
+    )
+    sample = ("sample_q1", "sample_q2", "sample_case")
+    sample_names = (
+        "q1 of the sample crack",
+        "q2 of the sample crack",
+        "crack case of the sample crack",
+    )
     return {
         "crack_id": (
             "crack_level",
             np.asarray(crack_ids),
             {"long_name": "crack id: total crack length q1 + q2 in units of 0.1 micrometre"},
         ),
-        "q1": (
-            "crack_level",
-            [c.q1 for c in cracks],
-            {"units": "m", "long_name": "crack length to the centre line q1"},
-        ),
-        "q2": (
-            "crack_level",
-            [c.q2 for c in cracks],
-            {"units": "m", "long_name": "crack length beyond the centre line q2"},
-        ),
-        "crack_case": (
-            "crack_level",
-            [case(c) for c in cracks],
-            {"units": "1", "long_name": "crack case of section 3.3 (0 healthy)"},
-        ),
-        "sample_q1": (
-            "sample_crack",
-            [c.q1 for c in sample_cracks],
-            {"units": "m", "long_name": "q1 of the sample crack"},
-        ),
-        "sample_q2": (
-            "sample_crack",
-            [c.q2 for c in sample_cracks],
-            {"units": "m", "long_name": "q2 of the sample crack"},
-        ),
-        "sample_case": (
-            "sample_crack",
-            [case(c) for c in sample_cracks],
-            {"units": "1", "long_name": "crack case of the sample crack"},
-        ),
+        **_per_crack_coordinates("crack_level", cracks, case, study, study_names),
+        **_per_crack_coordinates("sample_crack", sample_cracks, case, sample, sample_names),
+    }
+
+
+def _per_crack_coordinates(
+    dim: str,
+    cracks: list[Crack],
+    case: Callable[[Crack], int],
+    names: tuple[str, str, str],
+    long_names: tuple[str, str, str],
+) -> dict[str, tuple]:
+    """q1 [m], q2 [m] and the crack case of each of ``cracks``, as coordinates along ``dim``.
+
+    Parameters
+    ----------
+    dim
+        The dimension the coordinates run along (``crack_level`` or ``sample_crack``).
+    cracks
+        The cracks, one coordinate value each.
+    case
+        The crack case of a crack (section 3.3).
+    names, long_names
+        The variable names and ``long_name`` attributes of q1, q2 and the case, in that order.
+
+    Returns
+    -------
+    dict
+        ``{name: (dim, values, attrs)}`` for q1, q2 and the case, in that order.
+    """
+    values = ([c.q1 for c in cracks], [c.q2 for c in cracks], [case(c) for c in cracks])
+    units = ("m", "m", "1")
+    return {
+        name: (dim, column, {"units": unit, "long_name": long_name})
+        for name, column, unit, long_name in zip(names, values, units, long_names, strict=True)
     }
 
 
