@@ -481,7 +481,29 @@ def single_tooth_compliance(
     nodes: int = 48,
     min_section_fraction: float = 0.0,
 ) -> FloatArray:
-    """Pinion tooth compliance (bending + shear + axial + foundation, no Hertz), (C, A) [m/N]."""
+    """Pinion tooth compliance (bending + shear + axial + foundation, no Hertz) [m/N].
+
+    The sum of :func:`tooth_compliance`'s four parts for the pinion of ``model``, the crack cut
+    straight from the fillet's 30-degree point (:meth:`FilletModel.crack_tip`).
+
+    Parameters
+    ----------
+    model
+        The gear pair, its pinion profile and the fillet / foundation switches.
+    alpha1
+        Contact positions as the pinion's alpha_1 [rad], shape ``(A,)``.
+    cracks
+        The pinion tooth's cracks, one row each; ``None`` or empty gives one healthy row.
+    nodes
+        Gauss-Legendre nodes of the section integrals.
+    min_section_fraction
+        Floor of a cracked section's height, as a fraction of the healthy one (0: none).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(C, A)`` [m/N].
+    """
     pair = model.pair
     material = (pair.youngs_modulus, pair.face_width, pair.poisson_ratio)
     alpha1 = np.asarray(alpha1, dtype=float)[None, :]
@@ -510,7 +532,30 @@ def pair_stiffness(
     nodes: int = 48,
     min_section_fraction: float = 0.0,
 ) -> FloatArray:
-    """Stiffness of one meshing tooth pair (Hertz, pinion and gear teeth in series), (C, A)."""
+    """Stiffness of one meshing tooth pair: Hertz, pinion and gear teeth in series [N/m].
+
+    The fillet-foundation counterpart of :func:`gearcrack.stiffness.pair_stiffness`; the
+    pinion's compliance is :func:`single_tooth_compliance`, the gear tooth is healthy.
+
+    Parameters
+    ----------
+    model
+        The gear pair, both tooth profiles and the fillet / foundation switches.
+    pinion_alpha1
+        The pinion's alpha_1 at the contact positions [rad], shape ``(A,)``; the gear's follow
+        from the mesh (:func:`gearcrack.stiffness.gear_alpha1`).
+    cracks
+        Cracks of the pinion tooth, one row of the result each; ``None`` gives one healthy row.
+    nodes
+        Quadrature nodes per tooth integral.
+    min_section_fraction
+        As in :func:`single_tooth_compliance` (the pinion only).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(C, A)`` [N/m].
+    """
     pair = model.pair
     material = (pair.youngs_modulus, pair.face_width, pair.poisson_ratio)
     pinion = single_tooth_compliance(

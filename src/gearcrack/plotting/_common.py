@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -51,6 +52,59 @@ def amplitude_spectrum(
     spectrum = np.abs(np.fft.rfft(x - x.mean())) / n
     spectrum[1 : (n + 1) // 2] *= 2  # fold the negative frequencies (not DC or Nyquist)
     return np.fft.rfftfreq(n, 1 / sample_rate), spectrum
+
+
+@dataclass(frozen=True)
+class LevelSpectra:
+    """Amplitude spectra of y1 in a ``signals`` dataset: its settings and the healthy spectrum.
+
+    Attributes
+    ----------
+    fs, fm, f1
+        Sample rate, mesh frequency and shaft frequency [Hz] (the dataset's attributes).
+    y1
+        The pinion's vertical displacement, (crack_level, time) [m].
+    frequency
+        Bin frequencies 0 .. fs/2 of :func:`amplitude_spectrum` [Hz].
+    healthy
+        Amplitude spectrum of y1 at the level nearest 0 % [m].
+    orders
+        The mesh harmonics 1 .. 8 below the Nyquist frequency.
+    """
+
+    fs: float
+    fm: float
+    f1: float
+    y1: NDArray[np.float64]
+    frequency: NDArray[np.float64]
+    healthy: NDArray[np.float64]
+    orders: list[int]
+
+    @classmethod
+    def of(cls, signals: xr.Dataset) -> LevelSpectra:
+        """The spectra of ``signals`` (attributes ``sample_rate``, ``mesh_frequency``, ...)."""
+        fs = float(signals.attrs["sample_rate"])
+        fm = float(signals.attrs["mesh_frequency"])
+        f1 = float(signals.attrs["shaft_frequency"])
+        y1 = signals["y1"].to_numpy()
+        frequency, healthy = amplitude_spectrum(y1[nearest_level(signals, 0.0)], fs)
+        orders = [k for k in range(1, 9) if k * fm < fs / 2]
+        return cls(fs, fm, f1, y1, frequency, healthy, orders)
+
+    def amplitude(self, index: int) -> NDArray[np.float64]:
+        """Amplitude spectrum of y1 at crack level ``index`` [m]."""
+        return amplitude_spectrum(self.y1[index], self.fs)[1]
+
+    def plot(
+        self, ax: Axes, healthy: NDArray[np.float64], amplitude: NDArray[np.float64], label: str
+    ) -> None:
+        """Draw ``healthy`` (grey, wide) under ``amplitude`` (named ``label``), mark the k fm.
+
+        The two spectra come in the unit the panel shows (e.g. nm).
+        """
+        ax.plot(self.frequency, healthy, color=HEALTHY, lw=2.4, alpha=0.6, label="healthy")
+        ax.plot(self.frequency, amplitude, color="C3", lw=0.8, label=label)
+        mark_harmonics(ax, self.fm, self.orders)
 
 
 def folded_frequency(frequency: NDArray[np.float64] | float, sample_rate: float):

@@ -6,12 +6,10 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from gearcrack.plotting._common import (
-    HEALTHY,
     NM,
+    LevelSpectra,
     alias_orders,
-    amplitude_spectrum,
     level_label,
-    mark_harmonics,
     nearest_level,
     sideband_band,
     spectrum_axes,
@@ -23,21 +21,15 @@ ZOOM = 4  # the zoom panel spans ZOOM fm .. (ZOOM + 1) fm
 
 def make_figure(signals: xr.Dataset) -> Figure:
     """Whole amplitude spectrum, and the 4fm-5fm band with the f1-spaced sideband grid."""
-    fs = float(signals.attrs["sample_rate"])
-    fm = float(signals.attrs["mesh_frequency"])
-    f1 = float(signals.attrs["shaft_frequency"])
-    y1 = signals["y1"].to_numpy()
+    spectra = LevelSpectra.of(signals)
+    fs, fm, f1 = spectra.fs, spectra.fm, spectra.f1
+    frequency, orders = spectra.frequency, spectra.orders
     i = nearest_level(signals, TARGET)
-    frequency, healthy = amplitude_spectrum(y1[nearest_level(signals, 0.0)], fs)
-    _, amplitude = amplitude_spectrum(y1[i], fs)
-    healthy, amplitude = healthy * NM, amplitude * NM
-    orders = [k for k in range(1, 9) if k * fm < fs / 2]
+    healthy, amplitude = spectra.healthy * NM, spectra.amplitude(i) * NM
     label = level_label(signals, i)
 
     fig, (whole, zoom) = plt.subplots(2, 1, figsize=(8, 7.5), layout="constrained")
-    whole.plot(frequency, healthy, color=HEALTHY, lw=2.4, alpha=0.6, label="healthy")
-    whole.plot(frequency, amplitude, color="C3", lw=0.8, label=label)
-    mark_harmonics(whole, fm, orders)
+    spectra.plot(whole, healthy, amplitude, label)
     lo, hi = ZOOM * fm, (ZOOM + 1) * fm
     whole.axvspan(lo, hi, color="C1", alpha=0.12, lw=0, label="zoomed below")
     spectrum_axes(whole, fs)
@@ -75,8 +67,8 @@ def make_figure(signals: xr.Dataset) -> Figure:
     zoom.set_ylim(0, top)
     zoom.legend(loc="upper left", bbox_to_anchor=(0.02, 0.86))
     fig.suptitle(
-        f"Spectrum of $y_1$ with a cracked tooth ({y1.shape[-1]}-point FFT, {frequency[1]:g} Hz "
-        "bins, single-sided amplitude)"
+        f"Spectrum of $y_1$ with a cracked tooth ({spectra.y1.shape[-1]}-point FFT, "
+        f"{frequency[1]:g} Hz bins, single-sided amplitude)"
     )
     return fig
 

@@ -5,11 +5,9 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from gearcrack.plotting._common import (
-    HEALTHY,
     NM,
-    amplitude_spectrum,
+    LevelSpectra,
     level_label,
-    mark_harmonics,
     nearest_level,
     sideband_band,
     spectrum_axes,
@@ -20,21 +18,16 @@ TARGETS = (28.0, 53.0)  # [percent]; the nearest computed levels are shown
 
 def make_figure(signals: xr.Dataset) -> Figure:
     """Amplitude spectra of y1, one panel per level, on one scale; the healthy one in grey."""
-    fs = float(signals.attrs["sample_rate"])
-    fm = float(signals.attrs["mesh_frequency"])
-    f1 = float(signals.attrs["shaft_frequency"])
-    y1 = signals["y1"].to_numpy()
-    frequency, healthy = amplitude_spectrum(y1[nearest_level(signals, 0.0)], fs)
-    orders = [k for k in range(1, 9) if k * fm < fs / 2]
+    spectra = LevelSpectra.of(signals)
+    fs, fm, f1 = spectra.fs, spectra.fm, spectra.f1
+    frequency, healthy, orders = spectra.frequency, spectra.healthy, spectra.orders
     fig, axes = plt.subplots(
         len(TARGETS), 1, figsize=(8, 7), sharex=True, sharey=True, layout="constrained"
     )
     for ax, target in zip(axes, TARGETS, strict=True):
         i = nearest_level(signals, target)
-        _, amplitude = amplitude_spectrum(y1[i], fs)
-        ax.plot(frequency, healthy * NM, color=HEALTHY, lw=2.4, alpha=0.6, label="healthy")
-        ax.plot(frequency, amplitude * NM, color="C3", lw=0.8, label=level_label(signals, i))
-        mark_harmonics(ax, fm, orders)
+        amplitude = spectra.amplitude(i)
+        spectra.plot(ax, healthy * NM, amplitude * NM, level_label(signals, i))
         k, total = sideband_band(frequency, (amplitude - healthy) * NM, fm, f1, len(orders))
         ax.axvspan(k * fm, (k + 1) * fm, color="C1", alpha=0.12, lw=0)
         ax.axvspan(
@@ -50,7 +43,7 @@ def make_figure(signals: xr.Dataset) -> Figure:
         ax.legend(loc="upper left")
     axes[0].set_xlabel("")
     fig.suptitle(
-        f"Spectra of $y_1$ with a cracked tooth ({y1.shape[-1]}-point FFT, "
+        f"Spectra of $y_1$ with a cracked tooth ({spectra.y1.shape[-1]}-point FFT, "
         f"{frequency[1]:g} Hz bins, single-sided amplitude)"
     )
     return fig
