@@ -18,6 +18,8 @@ def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
     def column(name):
         return np.array([float(r[name]) for r in rows])
 
+    # Both panels: one tick per gear pair along x.
+    pair_axis = {"xticks": x, "xticklabels": labels, "xlabel": "pair (pinion/gear teeth)"}
     fig, (ratio, absolute) = plt.subplots(1, 2, figsize=(11, 4.5), layout="constrained")
     ratio.axhspan(0.75, 1.2, color="C2", alpha=0.12, label="target 0.75-1.2")
     ratio.axhline(1, color="0.4", lw=0.8)
@@ -26,9 +28,7 @@ def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
         x, column("fillet_foundation_mean_over_iso"), "o-", color="C0", label="fillet_foundation"
     )
     ratio.set(
-        xticks=x,
-        xticklabels=labels,
-        xlabel="pair (pinion/gear teeth)",
+        **pair_axis,
         ylabel=r"mean $k_t$ / ISO $c_{\gamma\alpha} b$ [-]",
         title="Mean mesh stiffness over ISO 6336-1 method B",
     )
@@ -43,9 +43,7 @@ def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
         colour = "C3" if name.startswith("thesis") else "C0" if name.startswith("fillet") else "k"
         absolute.plot(x, column(name) / 1e8, style, color=colour, label=label)
     absolute.set(
-        xticks=x,
-        xticklabels=labels,
-        xlabel="pair (pinion/gear teeth)",
+        **pair_axis,
         ylabel=r"stiffness [$10^8$ N/m]",
         title="Module, face and material of the thesis pair",
         yscale="log",
