@@ -107,6 +107,32 @@ class LevelSpectra:
         mark_harmonics(ax, self.fm, self.orders)
 
 
+def panel_grid(rows: int, columns: int, figsize: tuple[float, float]) -> tuple[Figure, np.ndarray]:
+    """A ``rows`` x ``columns`` grid of panels on one x and one y scale.
+
+    Parameters
+    ----------
+    rows, columns
+        The grid's shape.
+    figsize
+        Width and height of the figure [inch].
+
+    Returns
+    -------
+    figure, axes
+        The figure (constrained layout) and its axes, always 2-D ``(rows, columns)``.
+    """
+    return plt.subplots(
+        rows,
+        columns,
+        figsize=figsize,
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+
+
 def folded_frequency(frequency: NDArray[np.float64] | float, sample_rate: float):
     """Where a component at ``frequency`` appears after sampling at ``sample_rate`` (aliasing)."""
     return np.abs((np.asarray(frequency) + sample_rate / 2) % sample_rate - sample_rate / 2)

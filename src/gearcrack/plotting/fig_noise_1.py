@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from gearcrack.catalogue import INDICATORS, SIGNAL_NAMES
+from gearcrack.plotting._common import panel_grid
 
 MARKERS = "osD^v<>pPX*hd"
 
@@ -86,15 +87,7 @@ def make_figure(noise: xr.Dataset) -> Figure:
     span = float(np.ptp(x)) or 10.0
     dodge = np.linspace(-0.018, 0.018, len(indicators)) * span
     nrows = math.ceil((len(signals) + 1) / 3)
-    fig, axes = plt.subplots(
-        nrows,
-        3,
-        figsize=(13, 4.2 * nrows + 0.6),
-        sharex=True,
-        sharey=True,
-        layout="constrained",
-        squeeze=False,
-    )
+    fig, axes = panel_grid(nrows, 3, figsize=(13, 4.2 * nrows + 0.6))
     flat = axes.ravel()
     for gi, (ax, signal) in enumerate(zip(flat, signals, strict=False)):
         for ii, name in enumerate(indicators):

@@ -17,6 +17,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from gearcrack.catalogue import INDICATORS
+from gearcrack.plotting._common import panel_grid
 
 SIGNAL_TITLES = {
     "original": "original signal",
@@ -135,15 +136,7 @@ def make_detection_figure(summary: xr.Dataset, dim: str, base: Mapping[str, Any]
     signals = _signals(summary)
     columns = 2 if len(signals) > 1 else 1
     rows = int(np.ceil(len(signals) / columns))
-    fig, axes = plt.subplots(
-        rows,
-        columns,
-        figsize=(11, 3.4 * rows + 1.4),
-        sharex=True,
-        sharey=True,
-        layout="constrained",
-        squeeze=False,
-    )
+    fig, axes = panel_grid(rows, columns, figsize=(11, 3.4 * rows + 1.4))
     resonance = _resonance(summary, dim, chosen)
     indicators = [str(i) for i in summary["indicator"].to_numpy()]
     unstable = ~summary["steady_state"].isel(chosen).to_numpy()
