@@ -1,9 +1,10 @@
-"""Helpers shared by the chapter-4 figures: level selection, spectra, markers, stacked panels."""
+"""Helpers shared by the figures: level selection, spectra, markers, panel layouts, axes."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -14,6 +15,7 @@ from numpy.typing import NDArray
 
 NM = 1e9  # metres to nanometres
 UM = 1e6  # metres to micrometres
+MS = 1e3  # seconds to milliseconds
 HEALTHY = "0.55"  # colour of the healthy reference curves
 
 
@@ -131,6 +133,25 @@ def panel_grid(rows: int, columns: int, figsize: tuple[float, float]) -> tuple[F
         layout="constrained",
         squeeze=False,
     )
+
+
+def shaft_period_axis(shaft_frequency: float) -> dict[str, Any]:
+    """:meth:`Axes.set` arguments of a time axis over one shaft period, 0 .. 1/f1 in ms.
+
+    ``shaft_frequency`` is f1 [Hz].
+    """
+    return {"xlabel": "time t [ms]", "xlim": (0, MS / shaft_frequency)}
+
+
+def stiffness_axis(stiffness: NDArray[np.float64]) -> dict[str, Any]:
+    """:meth:`Axes.set` arguments of a k_t axis in 10^9 N/m, fitted to ``stiffness`` [N/m].
+
+    From half the smallest to 1.3 times the largest value: room above for the legend.
+    """
+    return {
+        "ylabel": r"$k_t$ [$10^9$ N/m]",
+        "ylim": (0.5 * stiffness.min() / 1e9, 1.3 * stiffness.max() / 1e9),
+    }
 
 
 def folded_frequency(frequency: NDArray[np.float64] | float, sample_rate: float):

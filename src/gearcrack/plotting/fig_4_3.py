@@ -6,9 +6,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from gearcrack.fourier import MeshSeries, relative_rms_error
-from gearcrack.plotting._common import nearest_level
-
-MS = 1e3  # seconds to milliseconds
+from gearcrack.plotting._common import MS, nearest_level, shaft_period_axis, stiffness_axis
 
 
 def make_figure(stiffness: xr.Dataset, signals: xr.Dataset, fourier: xr.Dataset) -> Figure:
@@ -28,12 +26,10 @@ def make_figure(stiffness: xr.Dataset, signals: xr.Dataset, fourier: xr.Dataset)
     whole.plot(t * MS, k / 1e9, color="C0", lw=1.6, label="numerical $k_t$ (chapter 3)")
     whole.plot(fine * MS, series(fine) / 1e9, color="C1", lw=0.8, label=fit_label)
     whole.set(
-        xlabel="time t [ms]",
-        ylabel=r"$k_t$ [$10^9$ N/m]",
+        **shaft_period_axis(f1),
+        **stiffness_axis(k),
         title=f"Healthy mesh stiffness over one shaft period (1/$f_1$ = {MS / f1:.2f} ms, "
         f"$f_m$ = {fm:g} Hz)",
-        xlim=(0, MS / f1),
-        ylim=(0.5 * k.min() / 1e9, 1.3 * k.max() / 1e9),
     )
     whole.legend(loc="upper center", ncols=2)
 

@@ -6,9 +6,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from gearcrack.fourier import MeshSeries, ProductSeries
-from gearcrack.plotting._common import nearest_level
-
-MS = 1e3  # seconds to milliseconds
+from gearcrack.plotting._common import MS, nearest_level, shaft_period_axis, stiffness_axis
 
 
 def make_figure(signals: xr.Dataset, fourier: xr.Dataset) -> Figure:
@@ -39,18 +37,16 @@ def make_figure(signals: xr.Dataset, fourier: xr.Dataset) -> Figure:
         label=f"eq 4.9 (R = {eq49.mesh.harmonics}, L = {eq49.shaft_harmonics})",
     )
     overlay.set(
-        ylabel=r"$k_t$ [$10^9$ N/m]",
+        **stiffness_axis(k48),
         title=f"Healthy mesh stiffness (crack level {float(healthy['crack_level']):g} %): "
         "eq 4.8 against eq 4.9 over one shaft period",
-        ylim=(0.5 * k48.min() / 1e9, 1.3 * k48.max() / 1e9),
     )
     overlay.legend(loc="upper center", ncols=2)
     diff.plot(t * MS, difference / 1e3, color="C3", lw=0.8)
     diff.set(
-        xlabel="time t [ms]",
+        **shaft_period_axis(f1),
         ylabel=r"eq 4.9 − eq 4.8 [$10^3$ N/m]",
         title=f"Difference: max |Δ| = {np.abs(difference).max() / 1e3:.1f}×10³ N/m, "
         f"RMS(Δ) / RMS($k_t$) = {relative:.1e}",
-        xlim=(0, MS / f1),
     )
     return fig
