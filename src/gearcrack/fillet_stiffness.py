@@ -483,8 +483,8 @@ def single_tooth_compliance(
 ) -> FloatArray:
     """Pinion tooth compliance (bending + shear + axial + foundation, no Hertz) [m/N].
 
-    The sum of :func:`tooth_compliance`'s four parts for the pinion of ``model``, the crack cut
-    straight from the fillet's 30-degree point (:meth:`FilletModel.crack_tip`).
+    The sum of :func:`tooth_compliance`'s four parts for the pinion of ``model``, each crack
+    straight from :meth:`FilletModel.crack_start` to :meth:`FilletModel.crack_tip`.
 
     Parameters
     ----------
@@ -495,9 +495,10 @@ def single_tooth_compliance(
     cracks
         The pinion tooth's cracks, one row each; ``None`` or empty gives one healthy row.
     nodes
-        Gauss-Legendre nodes of the section integrals.
+        Gauss-Legendre nodes per sub-interval of :func:`tooth_compliance`'s integrals.
     min_section_fraction
-        Floor of a cracked section's height, as a fraction of the healthy one (0: none).
+        Floor of a cracked section through the centre line, as a fraction of the healthy
+        section (0: no floor), as in :func:`tooth_compliance`.
 
     Returns
     -------
@@ -547,7 +548,7 @@ def pair_stiffness(
     cracks
         Cracks of the pinion tooth, one row of the result each; ``None`` gives one healthy row.
     nodes
-        Quadrature nodes per tooth integral.
+        Gauss-Legendre nodes per sub-interval, for both teeth (:func:`tooth_compliance`).
     min_section_fraction
         As in :func:`single_tooth_compliance` (the pinion only).
 
