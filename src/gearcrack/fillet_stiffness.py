@@ -43,6 +43,7 @@ and with ``include_foundation=False`` the body is rigid: both off, this is the t
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -54,14 +55,12 @@ from numpy.typing import NDArray
 from gearcrack.geometry import GearPair
 from gearcrack.profile import ToothProfile
 from gearcrack.stiffness import (
-    CRACK_BATCH,
     Crack,
     _gauss_legendre,
-    assemble_mesh_stiffness,
-    contact_alpha1,
     gear_alpha1,
     hertz_stiffness,
 )
+from gearcrack.stiffness import mesh_stiffness as thesis_mesh_stiffness
 
 FloatArray = NDArray[np.float64]
 
@@ -482,7 +481,30 @@ def single_tooth_compliance(
     nodes: int = 48,
     min_section_fraction: float = 0.0,
 ) -> FloatArray:
-    """Pinion tooth compliance (bending + shear + axial + foundation, no Hertz), (C, A) [m/N]."""
+    """Pinion tooth compliance (bending + shear + axial + foundation, no Hertz) [m/N].
+
+    The sum of :func:`tooth_compliance`'s four parts for the pinion of ``model``, each crack
+    straight from :meth:`FilletModel.crack_start` to :meth:`FilletModel.crack_tip`.
+
+    Parameters
+    ----------
+    model
+        The gear pair, its pinion profile and the fillet / foundation switches.
+    alpha1
+        Contact positions as the pinion's alpha_1 [rad], shape ``(A,)``.
+    cracks
+        The pinion tooth's cracks, one row each; ``None`` or empty gives one healthy row.
+    nodes
+        Gauss-Legendre nodes per sub-interval of :func:`tooth_compliance`'s integrals.
+    min_section_fraction
+        Floor of a cracked section through the centre line, as a fraction of the healthy
+        section (0: no floor), as in :func:`tooth_compliance`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(C, A)`` [m/N].
+    """
     pair = model.pair
     material = (pair.youngs_modulus, pair.face_width, pair.poisson_ratio)
     alpha1 = np.asarray(alpha1, dtype=float)[None, :]
@@ -511,7 +533,30 @@ def pair_stiffness(
     nodes: int = 48,
     min_section_fraction: float = 0.0,
 ) -> FloatArray:
-    """Stiffness of one meshing tooth pair (Hertz, pinion and gear teeth in series), (C, A)."""
+    """Stiffness of one meshing tooth pair: Hertz, pinion and gear teeth in series [N/m].
+
+    The fillet-foundation counterpart of :func:`gearcrack.stiffness.pair_stiffness`; the
+    pinion's compliance is :func:`single_tooth_compliance`, the gear tooth is healthy.
+
+    Parameters
+    ----------
+    model
+        The gear pair, both tooth profiles and the fillet / foundation switches.
+    pinion_alpha1
+        The pinion's alpha_1 at the contact positions [rad], shape ``(A,)``; the gear's follow
+        from the mesh (:func:`gearcrack.stiffness.gear_alpha1`).
+    cracks
+        Cracks of the pinion tooth, one row of the result each; ``None`` gives one healthy row.
+    nodes
+        Gauss-Legendre nodes per sub-interval, for both teeth (:func:`tooth_compliance`).
+    min_section_fraction
+        As in :func:`single_tooth_compliance` (the pinion only).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(C, A)`` [N/m].
+    """
     pair = model.pair
     material = (pair.youngs_modulus, pair.face_width, pair.poisson_ratio)
     pinion = single_tooth_compliance(
@@ -523,27 +568,18 @@ def pair_stiffness(
 
 
 def mesh_stiffness(
-    model: FilletModel,
-    cracks: list[Crack],
-    *,
-    samples_per_mesh: int = 200,
-    cracked_tooth: int = 0,
-    nodes: int = 48,
-    min_section_fraction: float = 0.0,
+    model: FilletModel, cracks: list[Crack], *, min_section_fraction: float = 0.0, **options
 ) -> tuple[FloatArray, FloatArray]:
-    """k_t over one pinion revolution, as :func:`gearcrack.stiffness.mesh_stiffness` [N/m]."""
-    contact = contact_alpha1(model.pair, samples_per_mesh)
-    healthy = pair_stiffness(model, contact, nodes=nodes)[0]
-    cracked = np.vstack(
-        [
-            pair_stiffness(
-                model,
-                contact,
-                cracks[i : i + CRACK_BATCH],
-                nodes=nodes,
-                min_section_fraction=min_section_fraction,
-            )
-            for i in range(0, len(cracks), CRACK_BATCH)
-        ]
+    """k_t over one pinion revolution, as :func:`gearcrack.stiffness.mesh_stiffness` [N/m].
+
+    ``options`` are that function's (``samples_per_mesh``, ``cracked_tooth``, ``nodes``); the
+    tooth pair is this model's :func:`pair_stiffness`, and the sections are not clipped by
+    default (``min_section_fraction`` 0).
+    """
+    return thesis_mesh_stiffness(
+        model.pair,
+        cracks,
+        min_section_fraction=min_section_fraction,
+        tooth_pair=functools.partial(pair_stiffness, model),
+        **options,
     )
-    return assemble_mesh_stiffness(model.pair, healthy, cracked, samples_per_mesh, cracked_tooth)

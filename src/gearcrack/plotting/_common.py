@@ -1,8 +1,10 @@
-"""Helpers shared by the chapter-4 figures: level selection, spectra, markers, stacked panels."""
+"""Helpers shared by the figures: level selection, spectra, markers, panel layouts, axes."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -13,6 +15,7 @@ from numpy.typing import NDArray
 
 NM = 1e9  # metres to nanometres
 UM = 1e6  # metres to micrometres
+MS = 1e3  # seconds to milliseconds
 HEALTHY = "0.55"  # colour of the healthy reference curves
 
 
@@ -51,6 +54,104 @@ def amplitude_spectrum(
     spectrum = np.abs(np.fft.rfft(x - x.mean())) / n
     spectrum[1 : (n + 1) // 2] *= 2  # fold the negative frequencies (not DC or Nyquist)
     return np.fft.rfftfreq(n, 1 / sample_rate), spectrum
+
+
+@dataclass(frozen=True)
+class LevelSpectra:
+    """Amplitude spectra of y1 in a ``signals`` dataset: its settings and the healthy spectrum.
+
+    Attributes
+    ----------
+    fs, fm, f1
+        Sample rate, mesh frequency and shaft frequency [Hz] (the dataset's attributes).
+    y1
+        The pinion's vertical displacement, (crack_level, time) [m].
+    frequency
+        Bin frequencies 0 .. fs/2 of :func:`amplitude_spectrum` [Hz].
+    healthy
+        Amplitude spectrum of y1 at the level nearest 0 % [m].
+    orders
+        The mesh harmonics 1 .. 8 below the Nyquist frequency.
+    """
+
+    fs: float
+    fm: float
+    f1: float
+    y1: NDArray[np.float64]
+    frequency: NDArray[np.float64]
+    healthy: NDArray[np.float64]
+    orders: list[int]
+
+    @classmethod
+    def of(cls, signals: xr.Dataset) -> LevelSpectra:
+        """The spectra of ``signals`` (attributes ``sample_rate``, ``mesh_frequency``, ...)."""
+        fs = float(signals.attrs["sample_rate"])
+        fm = float(signals.attrs["mesh_frequency"])
+        f1 = float(signals.attrs["shaft_frequency"])
+        y1 = signals["y1"].to_numpy()
+        frequency, healthy = amplitude_spectrum(y1[nearest_level(signals, 0.0)], fs)
+        orders = [k for k in range(1, 9) if k * fm < fs / 2]
+        return cls(fs, fm, f1, y1, frequency, healthy, orders)
+
+    def amplitude(self, index: int) -> NDArray[np.float64]:
+        """Amplitude spectrum of y1 at crack level ``index`` [m]."""
+        return amplitude_spectrum(self.y1[index], self.fs)[1]
+
+    def plot(
+        self, ax: Axes, healthy: NDArray[np.float64], amplitude: NDArray[np.float64], label: str
+    ) -> None:
+        """Draw ``healthy`` (grey, wide) under ``amplitude`` (named ``label``), mark the k fm.
+
+        The two spectra come in the unit the panel shows (e.g. nm).
+        """
+        ax.plot(self.frequency, healthy, color=HEALTHY, lw=2.4, alpha=0.6, label="healthy")
+        ax.plot(self.frequency, amplitude, color="C3", lw=0.8, label=label)
+        mark_harmonics(ax, self.fm, self.orders)
+
+
+def panel_grid(rows: int, columns: int, figsize: tuple[float, float]) -> tuple[Figure, np.ndarray]:
+    """A ``rows`` x ``columns`` grid of panels on one x and one y scale.
+
+    Parameters
+    ----------
+    rows, columns
+        The grid's shape.
+    figsize
+        Width and height of the figure [inch].
+
+    Returns
+    -------
+    figure, axes
+        The figure (constrained layout) and its axes, always 2-D ``(rows, columns)``.
+    """
+    return plt.subplots(
+        rows,
+        columns,
+        figsize=figsize,
+        sharex=True,
+        sharey=True,
+        layout="constrained",
+        squeeze=False,
+    )
+
+
+def shaft_period_axis(shaft_frequency: float) -> dict[str, Any]:
+    """:meth:`Axes.set` arguments of a time axis over one shaft period, 0 .. 1/f1 in ms.
+
+    ``shaft_frequency`` is f1 [Hz].
+    """
+    return {"xlabel": "time t [ms]", "xlim": (0, MS / shaft_frequency)}
+
+
+def stiffness_axis(stiffness: NDArray[np.float64]) -> dict[str, Any]:
+    """:meth:`Axes.set` arguments of a k_t axis in 10^9 N/m, fitted to ``stiffness`` [N/m].
+
+    From half the smallest to 1.3 times the largest value: room above for the legend.
+    """
+    return {
+        "ylabel": r"$k_t$ [$10^9$ N/m]",
+        "ylim": (0.5 * stiffness.min() / 1e9, 1.3 * stiffness.max() / 1e9),
+    }
 
 
 def folded_frequency(frequency: NDArray[np.float64] | float, sample_rate: float):
