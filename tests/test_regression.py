@@ -112,8 +112,9 @@ def test_editing_one_figure_reruns_that_figure_alone(workdir):
     [
         # The indicator-trend helpers of Figure 5.1 serve Figures 5.3, 5.4, 5.6 and 5.7.
         ("fig_5_1", {"fig_5_1", "fig_5_3", "fig_5_4", "fig_5_6", "fig_5_7"}),
-        # The chapter-4 helpers: imported by every figure of chapter 4, by no other.
-        ("_common", {f"fig_4_{i}" for i in range(3, 11)}),
+        # The chapter-4 helpers and the shared panel grid: imported by every figure of chapter 4
+        # and by noise figure 1 (panel_grid), by no other.
+        ("_common", {f"fig_4_{i}" for i in range(3, 11)} | {"fig_noise_1"}),
     ],
 )
 def test_editing_shared_figure_code_reruns_its_importers_alone(workdir, module, importers):
