@@ -8,6 +8,7 @@ point's settings, simulated in chunks of two levels, must give that point's numb
 import copy
 import csv
 import re
+import shutil
 
 import pytest
 import xarray as xr
@@ -134,3 +135,20 @@ def test_sweep_point_equals_the_study_route(workdir):
         via_study = xr.load_dataset(workdir / "results/at25" / name, engine="netcdf4")
         via_sweep = xr.load_dataset(point_dir / row["id"] / name, engine="netcdf4")
         xr.testing.assert_equal(via_study, via_sweep)
+
+
+def test_a_foreign_point_file_is_refused(workdir):
+    """Another point's modes.nc copied in: the summary names both points and the fix."""
+    a, b = sorted(p for p in (workdir / "results/sweeps/tiny/points").iterdir() if p.is_dir())[:2]
+    saved = (a / "modes.nc").read_bytes()
+    shutil.copyfile(b / "modes.nc", a / "modes.nc")
+    try:
+        result = run_snakemake(
+            workdir, "-j2", "--forcerun", "sweep_summary", *sweep_targets(workdir)
+        )
+    finally:
+        (a / "modes.nc").write_bytes(saved)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert f"made by study sweeps/tiny/points/{b.name}, not sweeps/tiny/points/{a.name}" in output
+    assert "Traceback" not in output

@@ -73,14 +73,14 @@ def provenance_problems(
     """
     rule = producer(path)
     found = attrs.get("study")
-    if found is None or "settings_sha256" not in attrs:
+    if found is None or not {"settings_sha256", "config_sha256"} & set(attrs):
         return [f"{path}: has no provenance (not written by this workflow); {_rebuild(path, rule)}"]
     if found != study:
         return [
             f"{path}: made by study {found}, not {study} (copied from another study?); "
             f"{_rebuild(path, rule)}"
         ]
-    if settings is None:
+    if settings is None or "settings_sha256" not in attrs:
         return []
     try:
         theirs = json.loads(attrs["settings_sha256"])

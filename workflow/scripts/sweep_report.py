@@ -2,16 +2,15 @@
 
 from pathlib import Path
 
-import xarray as xr
-
 from gearcrack import io, sweep
+from gearcrack.provenance import open_checked
 
 log = io.rule_log(snakemake.log[0], "sweep_report")
 
 params = snakemake.params
 output = Path(snakemake.output[0])
 figures = [Path(f).relative_to(output.parent).as_posix() for f in snakemake.input.figures]
-with xr.open_dataset(snakemake.input.summary, engine="netcdf4") as summary:
+with open_checked(snakemake.input.summary, f"sweeps/{params.sweep}") as summary:
     text = sweep.report_markdown(summary, params.sweep, params.base["study"], figures)
 io.write_text(output, text)
 log.info("wrote %s (%d figures)", output, len(figures))

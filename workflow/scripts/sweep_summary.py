@@ -5,10 +5,12 @@ Run by Snakemake (rule ``sweep_summary``); the axes and the points' positions ar
 """
 
 import csv
+from pathlib import Path
 
 import xarray as xr
 
 from gearcrack import io, sweep
+from gearcrack.provenance import open_checked
 from gearcrack.settings import provenance
 
 log = io.rule_log(snakemake.log[0], "sweep_summary")
@@ -27,16 +29,21 @@ def detection_rows(path):
         return list(csv.DictReader(handle))
 
 
+def point_study(path):
+    """The study a point's file belongs to: sweeps/SWEEP/points/ID."""
+    return Path(path).parent.relative_to("results").as_posix()
+
+
 def trend_changes(path):
     """The indicator changes of a point (only the attributes of a point without steady state)."""
-    with xr.open_dataset(path, engine="netcdf4") as data:
+    with open_checked(path, point_study(path)) as data:
         if not data.attrs.get("steady_state", 1):
             return xr.Dataset(attrs=data.attrs)
         return data[["indicator_change", "trend_level"]].load()
 
 
 def modes(path):
-    with xr.open_dataset(path, engine="netcdf4") as data:
+    with open_checked(path, point_study(path)) as data:
         mesh = int(data.attrs["mesh_mode"])
         return {
             "mesh_frequency": float(data.attrs["mesh_frequency"]),
