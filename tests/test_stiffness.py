@@ -159,3 +159,13 @@ def test_case4_tooth_carries_nothing_beyond_alpha_g(thesis_pair):
     floored = pair_stiffness(p, near_tip, [crack], min_section_fraction=0.05)
     assert np.all(floored > 0)
     assert np.all(floored < 0.1 * pair_stiffness(p, near_tip)[0])
+
+
+def test_no_cracks_give_an_empty_stiffness_table(thesis_pair):
+    """A study without sample cracks: shape (0, theta), the angles those of a healthy call."""
+    theta, none = mesh_stiffness(thesis_pair, [], samples_per_mesh=20)
+    healthy_theta, _ = mesh_stiffness(
+        thesis_pair, [Crack(0.0, 0.0, math.pi / 4)], samples_per_mesh=20
+    )
+    assert none.shape == (0, theta.size)
+    np.testing.assert_array_equal(theta, healthy_theta)

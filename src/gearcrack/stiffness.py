@@ -319,9 +319,10 @@ def mesh_stiffness(
     contact = contact_alpha1(pair, samples_per_mesh)
     healthy = tooth_pair(contact, nodes=nodes)[0]
     # Cracks in batches: the quadrature arrays are (batch, contact samples, nodes), so memory
-    # stays bounded however many crack levels a study has.
+    # stays bounded however many crack levels a study has.  No cracks: shape (0, theta).
     cracked = np.vstack(
-        [
+        [np.empty((0, contact.size))]
+        + [
             tooth_pair(
                 contact,
                 cracks[i : i + CRACK_BATCH],
@@ -461,10 +462,10 @@ def _model_stiffness(
     angle = cracks[0].angle
     if model is not None:
         theta, grid = model.mesh_stiffness(cracks, **options)
-        samples = _sample_stiffness(lambda c: model.mesh_stiffness(c, **options), sample_cracks)
+        _, samples = model.mesh_stiffness(sample_cracks, **options)
         return theta, grid, samples, model.crack_case, model.crack_attrs(angle)
     theta, grid = mesh_stiffness(pair, cracks, **options)
-    samples = _sample_stiffness(lambda c: mesh_stiffness(pair, c, **options), sample_cracks)
+    _, samples = mesh_stiffness(pair, sample_cracks, **options)
     model_attrs = {
         "stiffness_model": "thesis",
         "q1_max": pair.q1_max(angle),
@@ -540,14 +541,6 @@ def _per_crack_coordinates(
         name: (dim, column, {"units": unit, "long_name": long_name})
         for name, column, unit, long_name in zip(names, values, units, long_names, strict=True)
     }
-
-
-def _sample_stiffness(stiffness_of, sample_cracks: list[Crack]) -> FloatArray:
-    """k_t of the sample cracks (Table 3.2), shape (0, theta) when a study gives none."""
-    if not sample_cracks:
-        theta, _ = stiffness_of([Crack(0.0, 0.0, math.pi / 4)])
-        return np.empty((0, theta.size))
-    return stiffness_of(sample_cracks)[1]
 
 
 def _geometry_attributes(
