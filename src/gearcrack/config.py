@@ -459,14 +459,17 @@ def _check_points(name: str, points: list[Any]) -> tuple[list[Any], list[str], l
     cautions: dict[str, int] = {}
     ids: dict[str, Any] = {}
     checked = []
+    validated: dict[tuple, tuple[list[str], dict[str, Any]]] = {}  # of this sweep's points
     for point in points:
         where = f"config: sweep_settings.{name}: point {point.id} ({sw.describe_point(point)})"
         if point.id in ids:
             problems.append(f"{where}: the same study as point {sw.describe_point(ids[point.id])}")
             continue
         ids[point.id] = point
-        found = _memo_schema_errors(point.settings, "config", "settings", "#/$defs/study")
-        found += _memo_schema_errors(point.gearbox, "gearbox", "gearbox")
+        found = _memo_schema_errors(
+            validated, point.settings, "config", "settings", "#/$defs/study"
+        )
+        found += _memo_schema_errors(validated, point.gearbox, "gearbox", "gearbox")
         if found:
             problems += [f"{where}: {f}" for f in found]
             continue
@@ -493,9 +496,13 @@ def _check_points(name: str, points: list[Any]) -> tuple[list[Any], list[str], l
 
 
 def _memo_schema_errors(
-    data: dict[str, Any], schema: str, source: str, pointer: str | None = None
+    memo: dict[tuple, tuple[list[str], dict[str, Any]]],
+    data: dict[str, Any],
+    schema: str,
+    source: str,
+    pointer: str | None = None,
 ) -> list[str]:
-    """:func:`schema_errors` of ``data``, computed once per distinct content.
+    """:func:`schema_errors` of ``data``, computed once per distinct content held in ``memo``.
 
     A sweep's points mostly share their settings (a gearbox axis leaves them equal) or their
     gearbox (a settings axis): validating each distinct content once keeps a 1000-point sweep's
@@ -503,16 +510,13 @@ def _memo_schema_errors(
     ``data`` is filled with the defaults as :func:`schema_errors` would.
     """
     key = (json.dumps(data, sort_keys=True, default=str), schema, source, pointer)
-    if key not in _SCHEMA_MEMO:
+    if key not in memo:
         filled = copy.deepcopy(data)
-        _SCHEMA_MEMO[key] = (schema_errors(filled, schema, source, pointer), filled)
-    found, filled = _SCHEMA_MEMO[key]
+        memo[key] = (schema_errors(filled, schema, source, pointer), filled)
+    found, filled = memo[key]
     data.clear()
     data.update(copy.deepcopy(filled))
     return list(found)
-
-
-_SCHEMA_MEMO: dict[tuple, tuple[list[str], dict[str, Any]]] = {}
 
 
 def _revolution_problems(study: Study, record: Mapping[str, Any]) -> list[str]:
