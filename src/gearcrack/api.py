@@ -159,7 +159,6 @@ class Study:
             settings.gearbox, settings.dynamics, settings.fourier, settings.record, stiffness, ids
         )
         signals = pipeline.signals_part(chunk, stiffness)
-        signals.attrs = {**chunk.attrs, "title": "simulated gearbox responses (thesis ch. 4)"}
         signals.attrs.update(settings.provenance())
         return signals
 

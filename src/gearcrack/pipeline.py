@@ -30,6 +30,9 @@ from gearcrack.stiffness import stiffness_dataset
 
 log = logging.getLogger(__name__)
 
+SIGNALS_TITLE = "simulated gearbox responses (thesis ch. 4)"
+FITS_TITLE = "Fourier fits of the mesh stiffness (eqs 4.8-4.9)"
+
 #: Variables of a simulation chunk that belong to fourier.nc, not signals.nc.
 FIT_VARIABLES = [
     "mesh_coefficients_eq48",
@@ -171,15 +174,23 @@ def _with_crack_coords(data: xr.Dataset, stiffness: xr.Dataset) -> xr.Dataset:
     return data.assign_coords(q1=levels["q1"], q2=levels["q2"])
 
 
-def signals_part(chunk: xr.Dataset, stiffness: xr.Dataset) -> xr.Dataset:
-    """The signals of a simulation chunk, with the crack coordinates (part of signals.nc)."""
+def signals_part(
+    chunk: xr.Dataset, stiffness: xr.Dataset, attrs: Mapping[str, Any] | None = None
+) -> xr.Dataset:
+    """The signals of a simulation chunk, with the crack coordinates (part of signals.nc).
+
+    Its global attributes are ``attrs`` (default the chunk's) and signals.nc's title.
+    """
     signals = chunk.drop_vars(FIT_VARIABLES + ["mesh_term", "shaft_term"])
+    signals.attrs = {**(chunk.attrs if attrs is None else attrs), "title": SIGNALS_TITLE}
     return _with_crack_coords(signals, stiffness)
 
 
 def fits_part(chunk: xr.Dataset, stiffness: xr.Dataset) -> xr.Dataset:
     """The Fourier fits of a simulation chunk, with the crack coordinates (part of fourier.nc)."""
-    return _with_crack_coords(chunk[FIT_VARIABLES], stiffness)
+    fits = chunk[FIT_VARIABLES]
+    fits.attrs = {"title": FITS_TITLE}
+    return _with_crack_coords(fits, stiffness)
 
 
 def indicator_stage(

@@ -24,8 +24,7 @@ provenance = settings.provenance()
 def signal_chunks(chunks, attrs):
     """Each chunk's signals, read one chunk at a time."""
     for number, (path, chunk) in enumerate(zip(snakemake.input.chunks, chunks, strict=True), 1):
-        signals = pipeline.signals_part(chunk, stiffness)
-        signals.attrs = {**attrs, "title": "simulated gearbox responses (thesis ch. 4)"}
+        signals = pipeline.signals_part(chunk, stiffness, attrs)
         signals.attrs.update(provenance)
         yield signals.load()
         log.info(
@@ -50,7 +49,7 @@ with ExitStack() as files:
         attrs = {k: v for k, v in attrs.items() if k in chunk.attrs and chunk.attrs[k] == v}
     fits = xr.concat([chunk[pipeline.FIT_VARIABLES] for chunk in chunks], dim="crack_level")
     fits = pipeline.fits_part(fits, stiffness)
-    fits.attrs = {"title": "Fourier fits of the mesh stiffness (eqs 4.8-4.9)", **provenance}
+    fits.attrs.update(provenance)
     io.write_netcdf(fits, snakemake.output.fourier)
     worst = fits["fit_error_eq49"].where(fits["crack_level"] > 0)
     log.info(

@@ -40,9 +40,7 @@ except UnstableError as error:
     rows = []
 else:
     signals = pipeline.signals_part(chunk, stiffness)
-    signals.attrs = {**chunk.attrs, "title": "simulated gearbox responses (thesis ch. 4)"}
     fits = pipeline.fits_part(chunk, stiffness)
-    fits.attrs = {"title": "Fourier fits of the mesh stiffness (eqs 4.8-4.9)"}
     _, indicators, rows = pipeline.indicator_stage(signals, settings.analysis)
 for dataset, path in (
     (stiffness, out.stiffness),
