@@ -14,11 +14,13 @@ from gearcrack.signals import residuals as res
 from gearcrack.signals.campaign import (
     NOISY_INDICATORS,
     NOISY_SIGNALS,
+    PROFILE_SIGNALS,
     Campaign,
     NoisyIndicators,
     noisy_indicators,
 )
 from gearcrack.signals.noise import Stream, add_noise, noise_rng
+from gearcrack.signals.tooth_profile import tooth_energy_profile
 from gearcrack.study import settings
 
 FS, F1, FM, N = 10000.0, 30.0, 570.0, 1000  # the thesis record: 3 revolutions
@@ -374,3 +376,24 @@ def test_noisy_study_detects_a_strong_fault_early_and_not_in_heavy_noise():
     s = NOISY_SIGNALS.index("tsa_residual")
     assert first[0, s, k] == 1.28
     assert np.isnan(first[1, s, k])
+
+
+def test_tooth_profiles_come_from_the_records_own_tsa_signals_and_leave_the_values_alone():
+    """Asked for, the profiles are each record's own; the indicator values stay the same."""
+    x = gear_signals()
+    campaign = design()
+    args = {"snr_db": [20.0, np.inf], "realizations": 3, "seed": 5}
+    plain = noisy_indicators(x, campaign, **args)
+    with_profiles = noisy_indicators(x, campaign, **args, profile=(3, 8))
+    assert plain.tooth_profiles is None
+    np.testing.assert_array_equal(with_profiles.values, plain.values)
+    profiles = with_profiles.tooth_profiles
+    assert profiles.shape == (2, 3, len(PROFILE_SIGNALS), LEVELS.size, 3 * 8 + 1)
+    # At infinite SNR: the clean records' own TSA signals; the pulse's tooth stands out.
+    residual, difference = campaign.tsa_signals(x)
+    for index, signal in enumerate((residual, difference)):
+        expected = tooth_energy_profile(signal, campaign.teeth, teeth_around=3, bins_per_tooth=8)
+        for r in range(3):
+            np.testing.assert_allclose(profiles[1, r, index], expected, rtol=1e-12, atol=0)
+    ratio = profiles[1, 0, 0, :, -1]  # the residual's peak-tooth ratio by level
+    assert ratio[0] < 1.2 and ratio[-1] > 1.5  # healthy: even teeth; the pulse's tooth stands out

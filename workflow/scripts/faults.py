@@ -58,6 +58,7 @@ if task == "classify":
                         realizations=count,
                         seed=seed,
                         smallest_percent=ident["smallest_level_percent"],
+                        profile=(ident["profile_teeth"], ident["profile_bins_per_tooth"]),
                     )
                     for kind in kinds
                 ]

@@ -60,3 +60,15 @@ properties:
       trees: {type: integer, minimum: 1, default: 200}
       importance_snr_db: {type: number, default: 20}
       top_indicators: {type: integer, minimum: 1, default: 5}
+      profile_teeth:
+        description: >-
+          tooth periods of the tooth energy profile, centred on the most energetic
+          (gearcrack.signals.tooth_profile); at most the teeth of the averaged shaft's gear
+        type: integer
+        minimum: 1
+        default: 3
+      profile_bins_per_tooth:
+        description: bins per tooth period of the tooth energy profile
+        type: integer
+        minimum: 1
+        default: 8

@@ -70,8 +70,16 @@ from gearcrack.signals import indicators as ind
 from gearcrack.signals import noise as nz
 from gearcrack.signals import residuals as res
 from gearcrack.signals import tsa as tsa_mod
+from gearcrack.signals.tooth_profile import tooth_energy_profile
 
-__all__ = ["NOISY_INDICATORS", "NOISY_SIGNALS", "Campaign", "NoisyIndicators", "noisy_indicators"]
+__all__ = [
+    "NOISY_INDICATORS",
+    "NOISY_SIGNALS",
+    "PROFILE_SIGNALS",
+    "Campaign",
+    "NoisyIndicators",
+    "noisy_indicators",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -79,6 +87,8 @@ NOISY_SIGNALS = catalogue.NOISY_SIGNALS
 """Labels of the ``signal`` dimension of :func:`noisy_indicators`."""
 NOISY_INDICATORS = tuple(catalogue.INDICATORS)
 """Labels of the ``indicator`` dimension of :func:`noisy_indicators`."""
+PROFILE_SIGNALS = ("tsa_residual", "tsa_difference")
+"""The signals of one revolution whose tooth energy profiles :func:`noisy_indicators` gives."""
 
 _M2_REFERENCES = ("record", "synchronous")
 
@@ -210,13 +220,18 @@ class Campaign:
         reference: FloatArray,
         sigma0_records: Mapping[int, FloatArray],
         spectral_baseline: FloatArray | None,
-    ) -> tuple[FloatArray, FloatArray]:
-        """Indicator values ``(rc, signal, indicator, level)`` and sigma0 ``(rc, signal)``.
+        profile: tuple[int, int] | None = None,
+    ) -> tuple[FloatArray, FloatArray, FloatArray | None]:
+        """Indicator values ``(rc, signal, indicator, level)``, sigma0 ``(rc, signal)``, profiles.
 
         ``measured`` ``(rc, level, n)`` are the records of a batch of campaigns, ``reference``
         ``(rc, n)`` their Method 2 references, ``sigma0_records`` their sigma0 baseline records
         ``(rc, n)`` by level and ``spectral_baseline`` ``(rc, baseline level, n)`` their
-        spectral baselines (None: no frequency-domain FGP).
+        spectral baselines (None: no frequency-domain FGP).  ``profile`` (``teeth_around``,
+        ``bins_per_tooth``) asks for the tooth energy profiles ``(rc, profile signal, level,
+        feature)`` of the :data:`PROFILE_SIGNALS`
+        (:func:`gearcrack.signals.tooth_profile.tooth_energy_profile`); else the third item is
+        None.
         """
         spectrum = self.harmonics.spectrum(measured)
         kinds = self.signals(measured, reference, spectrum)
@@ -238,7 +253,19 @@ class Campaign:
             spectral_baseline=statistics,
         )
         values = catalogue.indicator_values(batch, NOISY_SIGNALS, NOISY_INDICATORS)
-        return values, np.stack([sigma0[name] for name in NOISY_SIGNALS], axis=-1)
+        profiles = None
+        if profile is not None:
+            around, bins = profile
+            profiles = np.stack(
+                [
+                    tooth_energy_profile(
+                        kinds[name], self.teeth, teeth_around=around, bins_per_tooth=bins
+                    )
+                    for name in PROFILE_SIGNALS
+                ],
+                axis=1,
+            )
+        return values, np.stack([sigma0[name] for name in NOISY_SIGNALS], axis=-1), profiles
 
 
 @dataclass(frozen=True, eq=False)
@@ -256,6 +283,9 @@ class NoisyIndicators:
     """Noise key of each level (see :func:`noisy_indicators`)."""
     reference_rms: float
     """AC RMS of the healthy clean signal, the SNR reference."""
+    tooth_profiles: FloatArray | None = None
+    """Tooth energy profiles, dims ``(snr, realization, profile signal, level, feature)``, where
+    :func:`noisy_indicators` was asked for them (``profile``); else None."""
 
     def get(self, signal: str, indicator: str) -> FloatArray:
         """Values of one signal and indicator, dims ``(snr, realization, level)``."""
@@ -286,6 +316,7 @@ def noisy_indicators(
     seed: int,
     level_keys: Sequence[float] | None = None,
     chunk_size: int = 4,
+    profile: tuple[int, int] | None = None,
 ) -> NoisyIndicators:
     """Indicators of every signal kind on noisy realizations of a monitoring campaign.
 
@@ -307,11 +338,15 @@ def noisy_indicators(
     chunk_size
         Realizations processed at once (memory and speed only; results do not depend on it).
         A few realizations of every level fit the CPU cache, which is fastest.
+    profile
+        ``(teeth_around, bins_per_tooth)``: also the tooth energy profiles of the
+        :data:`PROFILE_SIGNALS` of every record (:meth:`Campaign.values`); None: not computed.
 
     Returns
     -------
     NoisyIndicators
-        Values with dims ``(snr, realization, signal, indicator, level)`` and the sigma0 used.
+        Values with dims ``(snr, realization, signal, indicator, level)``, the sigma0 used and,
+        if asked, the tooth energy profiles.
     """
     x = np.asarray(signals)
     if np.iscomplexobj(x) or x.ndim != 2 or x.shape[1] != campaign.harmonics.n:
@@ -332,16 +367,25 @@ def noisy_indicators(
         (snrs.size, n_real, len(NOISY_SIGNALS), len(NOISY_INDICATORS), x.shape[0]), np.nan
     )
     sigma0 = np.full((snrs.size, n_real, len(NOISY_SIGNALS)), np.nan)
+    profiles = None
+    if profile is not None:
+        features = profile[0] * profile[1] + 1
+        profiles = np.full((snrs.size, n_real, len(PROFILE_SIGNALS), x.shape[0], features), np.nan)
     for si, snr in enumerate(snrs.tolist()):
         if math.isinf(snr):
             # No noise: every campaign is the clean one, computed once.
-            values[si], sigma0[si] = _clean_campaign(campaign, x)
+            values[si], sigma0[si], clean = _clean_campaign(campaign, x, profile)
+            if profiles is not None:
+                profiles[si] = clean
             continue
         draw = _Draws(campaign, x, snr, seed, keys, ref_rms)
         for start in range(0, n_real, chunk):
             part = slice(start, min(start + chunk, n_real))
-            values[si, part], sigma0[si, part] = campaign.values(*draw.batch(part.stop - start))
-    return NoisyIndicators(values, sigma0, snrs, tuple(keys), ref_rms)
+            batch = campaign.values(*draw.batch(part.stop - start), profile)
+            values[si, part], sigma0[si, part] = batch[0], batch[1]
+            if profiles is not None:
+                profiles[si, part] = batch[2]
+    return NoisyIndicators(values, sigma0, snrs, tuple(keys), ref_rms, profiles)
 
 
 class _Draws:
@@ -379,7 +423,9 @@ class _Draws:
         return measured, reference, sigma0, baseline
 
 
-def _clean_campaign(campaign: Campaign, x: FloatArray) -> tuple[FloatArray, FloatArray]:
+def _clean_campaign(
+    campaign: Campaign, x: FloatArray, profile: tuple[int, int] | None
+) -> tuple[FloatArray, FloatArray, FloatArray | None]:
     """The values of the noise-free campaign (every realization the same)."""
     healthy = x[campaign.healthy_index][None, None]
     base = campaign.baseline_indices
@@ -388,6 +434,7 @@ def _clean_campaign(campaign: Campaign, x: FloatArray) -> tuple[FloatArray, Floa
         campaign.reference(healthy),
         {i: x[i][None] for i in set(campaign.sigma0_index.values())},
         None if base is None else x[list(base)][None],
+        profile,
     )
 
 

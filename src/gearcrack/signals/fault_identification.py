@@ -5,7 +5,10 @@ of gear damage".  The studies of one gearbox, one per ``fault.kind`` (the sweep
 ``fault_kinds``), give clean records of every level.  Monitoring campaigns
 (:func:`gearcrack.signals.campaign.noisy_indicators`, the noise study's code) draw noisy records
 of them at each SNR and evaluate the indicator catalogue on every signal kind; a record's
-*indicator vector* is those values (every signal and indicator that applies).  Its class is
+*indicator vector* is those values (every signal and indicator that applies) and the tooth
+energy profiles of its TSA residual and difference signal
+(:mod:`gearcrack.signals.tooth_profile`: where in the mesh of the most energetic tooth the
+vibration lies, which the catalogue's summaries do not keep).  Its class is
 ``healthy`` for the healthy level, else ``kind:band`` with the severity band of its level,
 ``small`` (up to a third of the study's largest level), ``medium`` (up to two thirds) or
 ``large``.  A random forest (scikit-learn) is trained on the campaigns of one seed and tested on
@@ -30,6 +33,7 @@ from gearcrack.level_dim import level_dim
 from gearcrack.signals import campaign as cp
 from gearcrack.signals import levels as level_sets
 from gearcrack.signals.noise_study import _campaign
+from gearcrack.signals.tooth_profile import profile_names
 from gearcrack.study.settings import AnalysisSettings, NoiseSettings
 
 __all__ = [
@@ -79,13 +83,16 @@ def campaign_records(
     realizations: int,
     seed: int,
     smallest_percent: float,
+    profile: tuple[int, int],
 ) -> Records:
     """Indicator vectors of ``realizations`` noisy campaigns of one study at one SNR.
 
     The study's campaign (:func:`gearcrack.signals.noise_study.noise_dataset`'s design: its
     analysis signal, Method 2 reference, sigma0 and spectral baseline records) with ``seed``;
     every level of every campaign is one record, except the faulty levels below
-    ``smallest_percent`` of the study's largest (its near-healthy baseline).
+    ``smallest_percent`` of the study's largest (its near-healthy baseline).  ``profile``
+    (``teeth_around``, ``bins_per_tooth``) shapes the tooth energy profiles that follow the
+    indicators (features ``"tsa_residual/tooth_energy_01"`` ... ``"/peak_tooth_ratio"``).
     """
     dim = level_dim(signals)
     sets = level_sets.crack_level_sets(signals, analysis)
@@ -99,6 +106,7 @@ def campaign_records(
         realizations=realizations,
         seed=seed,
         level_keys=levels.tolist(),
+        profile=profile,
     )
     values = result.values[0]  # (realization, signal, indicator, level)
     applies = ~np.all(np.isnan(values), axis=(0, 3))
@@ -109,6 +117,13 @@ def campaign_records(
         if applies[s, i]
     )
     features = values[:, applies, :].transpose(0, 2, 1).reshape(-1, len(names))
+    # (realization, profile signal, level, feature) -> records in (realization, level) order.
+    profiles = result.tooth_profiles[0].transpose(0, 2, 1, 3)
+    profiles = profiles.reshape(features.shape[0], -1)
+    features = np.hstack([features, profiles])
+    names += tuple(
+        f"{signal}/{name}" for signal in cp.PROFILE_SIGNALS for name in profile_names(*profile)
+    )
     level = np.tile(levels, realizations)
     largest = float(levels.max())
     band = np.array([severity_band(v, largest) for v in level])
