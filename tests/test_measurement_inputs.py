@@ -26,7 +26,17 @@ from .conftest import ROOT
 from .regression import copy_working_tree, run_snakemake
 
 S = 300  # samples per revolution of the good records (10 revolutions each)
-STUDIES = {"thesis": types.SimpleNamespace(pair=types.SimpleNamespace(n_pinion=19))}
+
+
+def _study(friction: bool) -> types.SimpleNamespace:
+    """What the measurement checks read of a study: its pinion's teeth, whether it has friction."""
+    dynamics = types.SimpleNamespace(friction=types.SimpleNamespace(active=friction))
+    return types.SimpleNamespace(
+        pair=types.SimpleNamespace(n_pinion=19), settings=types.SimpleNamespace(dynamics=dynamics)
+    )
+
+
+STUDIES = {"thesis": _study(False), "thesis_friction": _study(True)}
 
 
 def _signal(n=3000, seed=0):
@@ -168,6 +178,13 @@ PARSE_CASES = [
     ("no_healthy_at_all", _no_healthy, (f"{W}.records: no record has condition healthy",)),
     ("estimate_undefined", edit(("estimate",), {"study": "nope", "signal_variable": "y1"}),
      (f"{W}.estimate.study: 'nope' is not defined in study_settings",)),
+    ("estimate_friction_signal_of_a_frictionless_study",
+     edit(("estimate",), {"study": "thesis", "signal_variable": "x1_acceleration"}),
+     (f"{W}.estimate.signal_variable: 'x1_acceleration' is not a signal that study 'thesis' "
+      "simulates",)),
+    ("estimate_friction_force_is_not_an_acceleration",
+     edit(("estimate",), {"study": "thesis_friction", "signal_variable": "friction_force"}),
+     (f"{W}.estimate.signal_variable: friction_force is in N, the records in m s-2",)),
     ("estimate_teeth", _teeth,
      (f"{W}.estimate.study: 'thesis''s cracked pinion has 19 teeth, but monitored_teeth is 20",)),
     ("no_rate", edit(("sample_rate_hz",), None), (f"{W}.sample_rate_hz: give the rate and speed",)),
@@ -292,3 +309,10 @@ def test_command_line_job_refuses_nan_samples_without_a_traceback(tree):
     text = result.stdout + result.stderr
     assert f"Input error: {W}.records[2].file: " in text and "sample 17 is NaN" in text
     assert "Traceback" not in text and not (tree / target).exists()
+
+
+def test_a_friction_study_offers_its_off_line_of_action_signals(good):
+    """x1_acceleration is refused for the thesis study but is what a friction study simulates."""
+    root, settings = good
+    settings["estimate"] = {"study": "thesis_friction", "signal_variable": "x1_acceleration"}
+    assert load(settings, root).settings.estimate.signal_variable == "x1_acceleration"

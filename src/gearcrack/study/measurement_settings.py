@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from gearcrack.dynamics.variables import SIGNAL_VARIABLES
+from gearcrack.dynamics.variables import FRICTION_SIGNALS, signal_variables
 from gearcrack.signals import catalogue
 from gearcrack.signals import records as rec
 from gearcrack.signals.measured import (
@@ -188,6 +188,8 @@ def physical_units(settings: MeasurementSettings) -> str:
 
 def variable_units(name: str) -> str:
     """Units of a simulated signal of ``signals.nc`` by its name."""
+    if name in FRICTION_SIGNALS:
+        return FRICTION_SIGNALS[name][0]
     if name.endswith("_acceleration"):
         return "m s-2"
     if name.endswith("_velocity"):
@@ -494,10 +496,12 @@ def _estimate_problems(settings: MeasurementSettings, studies: Mapping[str, Any]
             f"estimate.study: '{estimate.study}''s cracked pinion has {teeth} teeth, but "
             f"monitored_teeth is {settings.monitored_teeth}: not this gearbox"
         )
-    if estimate.signal_variable not in SIGNAL_VARIABLES:
+    # The study's own list: a friction study writes the 8-DOF model's signals too.
+    written = signal_variables(friction=studies[estimate.study].settings.dynamics.friction.active)
+    if estimate.signal_variable not in written:
         problems.append(
-            f"estimate.signal_variable: '{estimate.signal_variable}' is not a simulated signal "
-            f"({', '.join(SIGNAL_VARIABLES)})"
+            f"estimate.signal_variable: '{estimate.signal_variable}' is not a signal that study "
+            f"'{estimate.study}' simulates ({', '.join(written)})"
         )
     else:
         units, ours = variable_units(estimate.signal_variable), physical_units(settings)
