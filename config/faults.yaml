@@ -41,5 +41,8 @@ identification:
   train_seed: 1
   test_seed: 2
   trees: 200  # random forest
+  # A record's features: the catalogue's indicators and the tooth energy profile of its TSA
+  # residual and difference signal (profile_teeth, profile_bins_per_tooth: the schema's
+  # defaults; modelling note 30).
   importance_snr_db: 20  # the SNR of the indicators that carry each decision
   top_indicators: 5
