@@ -179,6 +179,12 @@ def write_rows_csv(
             writer.writerow({key: _csv_cell(row[key]) for key in fields})
 
 
+def read_rows_csv(path: str | Path) -> list[dict[str, str]]:
+    """The rows of a CSV file with a header (:func:`write_rows_csv`'s), as strings by column."""
+    with open(path, newline="", encoding="utf-8") as handle:
+        return list(csv.DictReader(handle))
+
+
 def write_lines(lines: Sequence[str], path: str | Path) -> None:
     """Write text lines (a Markdown table, say) to ``path`` atomically, each ended by a newline."""
     write_text(path, "\n".join(lines) + "\n")

@@ -5,7 +5,6 @@
 dependencies (scikit-fem, triangle).
 """
 
-import csv
 import sys
 import time
 
@@ -19,11 +18,6 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115
 start = time.perf_counter()
 params = snakemake.params
 task = params.task
-
-
-def read_rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
 
 
 def pinion(gearbox):
@@ -56,15 +50,15 @@ elif task == "crack_path":
     io.write_rows_csv(rows, snakemake.output[0], crack_path.PATH_FIELDS)
     print(f"{params.case}: {rows[0]['outcome']} ({len(rows)} points)", file=sys.stderr)
 elif task == "crack_path_table":
-    rows = [row for path in snakemake.input for row in read_rows(path)]
+    rows = [row for path in snakemake.input for row in io.read_rows_csv(path)]
     io.write_rows_csv(rows, snakemake.output[0], crack_path.PATH_FIELDS)
 elif task == "figures":
     from gearcrack.plotting import fig_crack_path, fig_sif
 
-    sif, tooth = read_rows(snakemake.input.sif), read_rows(snakemake.input.tooth)
+    sif, tooth = io.read_rows_csv(snakemake.input.sif), io.read_rows_csv(snakemake.input.tooth)
     io.save_figure(fig_sif.make_figure(sif, tooth), snakemake.output.sif)
     models = {case: pinion(gearbox) for case, gearbox in params.gearboxes.items()}
-    paths = read_rows(snakemake.input.paths)
+    paths = io.read_rows_csv(snakemake.input.paths)
     io.save_figure(fig_crack_path.make_figure(paths, models), snakemake.output.paths)
 else:
     raise ValueError(f"unknown crack verification task {task!r}")

@@ -6,7 +6,6 @@ side by side), ``identification_figures``, ``fe`` (one gear and kind), ``gather`
 ``convergence``, ``fe_figure``.
 """
 
-import csv
 import time
 
 import xarray as xr
@@ -18,11 +17,6 @@ log = io.rule_log(snakemake.log[0], f"faults {snakemake.params.task}")
 start = time.perf_counter()
 params = snakemake.params
 task = params.task
-
-
-def read_rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
 
 
 def sections():
@@ -113,7 +107,8 @@ elif task == "detection":
 
     kinds = params.kinds
     tables = {
-        kind: read_rows(path) for kind, path in zip(kinds, snakemake.input.detection, strict=True)
+        kind: io.read_rows_csv(path)
+        for kind, path in zip(kinds, snakemake.input.detection, strict=True)
     }
     rows, lines = fault_tables.side_by_side(tables)
     io.write_rows_csv(rows, snakemake.output.csv, ("signal", "indicator", *kinds))
@@ -128,7 +123,7 @@ elif task == "identification_figures":
     indicators = {
         k: xr.load_dataset(p) for k, p in zip(kinds, snakemake.input.indicators, strict=True)
     }
-    confusion = read_rows(snakemake.input.confusion)
+    confusion = io.read_rows_csv(snakemake.input.confusion)
     io.save_figure(fig.stiffness_figure(stiffness), snakemake.output.stiffness)
     io.save_figure(fig.signature_figure(indicators), snakemake.output.signatures)
     io.save_figure(fig.confusion_figure(confusion), snakemake.output.confusion)
@@ -146,12 +141,14 @@ elif task in ("fe", "convergence"):
 elif task == "gather":
     from gearcrack.study import fault_verification as fv
 
-    rows = [row for path in snakemake.input for row in read_rows(path)]
+    rows = [row for path in snakemake.input for row in io.read_rows_csv(path)]
     io.write_rows_csv(rows, snakemake.output[0], fv.FE_FIELDS)
 elif task == "fe_figure":
     from gearcrack.plotting import fig_fault_fe
 
-    io.save_figure(fig_fault_fe.make_figure(read_rows(snakemake.input.fe)), snakemake.output[0])
+    io.save_figure(
+        fig_fault_fe.make_figure(io.read_rows_csv(snakemake.input.fe)), snakemake.output[0]
+    )
 else:
     raise ValueError(f"unknown faults task {task!r}")
 log.info("done in %.1f s", time.perf_counter() - start)

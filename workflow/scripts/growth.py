@@ -5,7 +5,6 @@ through ``snakemake.params.settings``.  ``sif`` needs the verification dependenc
 elements); ``growth`` only reads.
 """
 
-import csv
 import time
 
 from gearcrack import io
@@ -33,8 +32,7 @@ else:
     sif = open_checked(inputs.sif, params.study, stage, load=True)
     stiffness = open_checked(inputs.stiffness, params.study, stage, load=True)
     signals = open_checked(inputs.signals, params.study, stage)
-    with open(inputs.detection, newline="") as handle:
-        detection = list(csv.DictReader(handle))
+    detection = io.read_rows_csv(inputs.detection)
     dataset = crack_stages.growth_stage(
         stage.gearbox,
         stage.crack,

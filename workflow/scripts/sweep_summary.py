@@ -4,7 +4,6 @@ Run by Snakemake (rule ``sweep_summary``); the axes and the points' positions ar
 ``snakemake.params.layout``.
 """
 
-import csv
 from pathlib import Path
 
 import xarray as xr
@@ -23,11 +22,6 @@ axes = [
 ]
 points = [(p["id"], tuple(p["index"])) for p in layout["points"]]
 inputs = snakemake.input
-
-
-def detection_rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
 
 
 def point_study(path):
@@ -57,7 +51,7 @@ def modes(path):
 summary = sweep_summary.summary_dataset(
     axes,
     points,
-    [detection_rows(path) for path in inputs.detection],
+    [io.read_rows_csv(path) for path in inputs.detection],
     [trend_changes(path) for path in inputs.indicators],
     [modes(path) for path in inputs.modes],
 )

@@ -4,7 +4,6 @@
 ``figures``.  The FE jobs need the verification dependencies (scikit-fem, triangle).
 """
 
-import csv
 import sys
 
 from gearcrack import io
@@ -29,11 +28,6 @@ models = {
 rules = crack_rules(stiffness)
 
 
-def read_rows(path):
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
 if task in ("fe", "convergence"):
     pair = gear_pair(params.gearbox)
     model = model_from_gearbox(pair, params.gearbox, rules)
@@ -44,7 +38,7 @@ if task in ("fe", "convergence"):
         rows = verification.convergence_rows(params.gear, pair, model, params.settings)
         io.write_rows_csv(rows, snakemake.output[0], verification.CONVERGENCE_FIELDS)
 elif task == "gather":
-    rows = [row for path in snakemake.input for row in read_rows(path)]
+    rows = [row for path in snakemake.input for row in io.read_rows_csv(path)]
     io.write_rows_csv(rows, snakemake.output[0], verification.FE_FIELDS)
 elif task == "iso6336":
     base = gear_pair(params.gearbox)
@@ -55,9 +49,11 @@ elif task == "iso6336":
 elif task == "figures":
     from gearcrack.plotting import fig_stiffness_fe, fig_stiffness_iso
 
-    io.save_figure(fig_stiffness_fe.make_figure(read_rows(snakemake.input.fe)), snakemake.output.fe)
     io.save_figure(
-        fig_stiffness_iso.make_figure(read_rows(snakemake.input.iso)), snakemake.output.iso
+        fig_stiffness_fe.make_figure(io.read_rows_csv(snakemake.input.fe)), snakemake.output.fe
+    )
+    io.save_figure(
+        fig_stiffness_iso.make_figure(io.read_rows_csv(snakemake.input.iso)), snakemake.output.iso
     )
 else:
     raise ValueError(f"unknown verification task {task!r}")

@@ -11,7 +11,6 @@ Every number is read from the stage files or computed here from the model; none 
 
 from __future__ import annotations
 
-import csv
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -19,6 +18,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from gearcrack import io
 from gearcrack.dynamics import friction as fr
 from gearcrack.dynamics.friction_run import friction_inputs
 from gearcrack.dynamics.model import PeriodicStiffness
@@ -112,8 +112,7 @@ def pitch_jump(
 
 def read_detection(path: str | Path) -> list[dict[str, str]]:
     """The rows of a ``detection.csv`` (:mod:`gearcrack.signals.detection_table`)."""
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
+    return io.read_rows_csv(path)
 
 
 def detection_comparison(columns: Mapping[str, Sequence[Mapping[str, str]]]) -> list[str]:

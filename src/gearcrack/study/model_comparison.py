@@ -8,12 +8,12 @@ eqs 4.1-4.6 at each model's mean healthy k_t, and the earliest-detection tables 
 
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from gearcrack import io
 from gearcrack.mechanics import iso6336
 from gearcrack.mechanics.geometry import GearPair
 
@@ -44,8 +44,7 @@ def natural_frequencies(model: GearboxModel, mesh_stiffness: float) -> np.ndarra
 
 def read_detection(path: str | Path) -> dict[tuple[str, str], str]:
     """(signal, indicator) -> earliest detection level [percent] or '-' from detection.csv."""
-    with open(path, newline="") as handle:
-        rows = list(csv.DictReader(handle))
+    rows = io.read_rows_csv(path)
     return {
         (row["signal"], row["indicator"]): (
             f"{float(row['first_level_percent']):.1f}" if row["first_level_percent"] else "-"

@@ -14,7 +14,6 @@ files; the only numbers typed in are the thesis's, labelled as such.
 
 from __future__ import annotations
 
-import csv
 import inspect
 import math
 import re
@@ -25,6 +24,7 @@ from typing import Any
 
 import xarray as xr
 
+from gearcrack import io
 from gearcrack.level_dim import level_dim
 from gearcrack.study import report_readings as rr
 from gearcrack.study import report_readings_ch5 as ch5
@@ -138,8 +138,7 @@ def _read_rows(path: Path) -> Rows | None:
     """Rows of the CSV file ``path`` (None when it is missing)."""
     if not path.is_file():
         return None
-    with open(path, newline="", encoding="utf-8") as handle:
-        return list(csv.DictReader(handle))
+    return io.read_rows_csv(path)
 
 
 def _read_text(path: Path) -> str | None:
