@@ -12,7 +12,7 @@ import copy
 import pytest
 import yaml
 
-from gearcrack.study import config, front_office, guards
+from gearcrack.study import checks, config, front_office, guards
 
 from .conftest import ROOT
 from .regression import copy_working_tree, run_snakemake
@@ -149,4 +149,72 @@ def test_good_fault_study_parses(tree):
     (tree / "config/config.yaml").write_text(yaml.safe_dump(base_config(), sort_keys=False))
     result = run_snakemake(tree, "-n", "-j2")
     assert result.returncode == 0, (result.stdout + result.stderr)[-2000:]
+    assert not (tree / "results").exists()
+
+
+# --- config/faults.yaml: the classifier's tooth energy profile --------------------------------
+def identification(**changes) -> dict:
+    """config/faults.yaml's identification section with ``changes``, schema defaults filled."""
+    faults = config.load_yaml(ROOT / "config/faults.yaml")
+    faults["identification"].update(changes)
+    problems = config.schema_errors(faults, "faults", "config/faults.yaml")
+    return {"identification": faults["identification"], "problems": problems}
+
+
+@pytest.mark.parametrize(
+    ("changes", "expected"),
+    [
+        ({"profile_teeth": 0}, "identification.profile_teeth: 0 is less than the minimum of 1"),
+        ({"profile_teeth": float("nan")}, "identification.profile_teeth: nan is not of type"),
+        ({"profile_bins_per_tooth": 2.5}, "profile_bins_per_tooth: 2.5 is not of type 'integer'"),
+    ],
+)
+def test_profile_settings_of_the_wrong_type_or_range_are_refused_by_the_schema(changes, expected):
+    problems = identification(**changes)["problems"]
+    assert any(expected in p for p in problems), problems
+
+
+def test_a_profile_the_sweeps_pinion_cannot_hold_is_refused():
+    study = config.load_study(ROOT / "config/config.yaml", "fault_base", root=ROOT)
+    ok = identification(profile_teeth=19, profile_bins_per_tooth=17)  # 323 <= 334 samples
+    assert not ok["problems"] and not checks.tooth_profile_problems(ok["identification"], study)
+    too_wide = checks.tooth_profile_problems(
+        identification(profile_teeth=20)["identification"], study
+    )
+    assert too_wide == [
+        "config/faults.yaml: identification.profile_teeth: 20 is more than the 19 teeth of the "
+        "pinion of study 'fault_base'"
+    ]
+    too_fine = checks.tooth_profile_problems(
+        identification(profile_bins_per_tooth=18)["identification"], study
+    )
+    assert too_fine == [
+        "config/faults.yaml: identification.profile_bins_per_tooth: 19 teeth x 18 bins is more "
+        "than the 334 samples per revolution of study 'fault_base's record (at most 17 bins per "
+        "tooth)"
+    ]
+
+
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [
+        ("20", "identification.profile_teeth: 20 is more than the 19 teeth"),
+        (".nan", "identification.profile_teeth: NaN is not a number a setting can take"),
+    ],
+)
+def test_a_bad_profile_is_refused_before_any_job(tree, value, expected):
+    (tree / "config/config.yaml").write_text((ROOT / "config/config.yaml").read_text())
+    original = (ROOT / "config/faults.yaml").read_text()
+    edited = original.replace("  trees: 200", f"  profile_teeth: {value}\n  trees: 200", 1)
+    assert edited != original
+    (tree / "config/faults.yaml").write_text(edited)
+    try:
+        result = run_snakemake(tree, "-n", "-j2", "fault_identification")
+    finally:
+        (tree / "config/faults.yaml").write_text(original)
+    output = result.stdout + result.stderr
+    assert result.returncode != 0, output[-2000:]
+    assert "Traceback" not in output, output[-3000:]
+    assert expected in output, output[-2000:]
+    assert "Building DAG of jobs" not in output
     assert not (tree / "results").exists()

@@ -30,6 +30,10 @@ try:
         guards.raise_problems(
             checks.workflow_problems(config, STUDIES, {FAULT_SWEEP: SWEEPS[FAULT_SWEEP]})
         )
+    if FAULT_SWEEP in SWEEPS:
+        guards.raise_problems(
+            checks.tooth_profile_problems(IDENTIFICATION, SWEEPS[FAULT_SWEEP].points[0].study)
+        )
 except gc.ConfigError as error:
     sys.exit(f"Configuration error:\n{error}")
 FAULT_GEARS = FAULTS["fault_verification"]["gears"]

@@ -443,6 +443,34 @@ def _example_problems(examples: Sequence[float], levels: Sequence[float]) -> lis
 # --- The workflow's entry point -----------------------------------------------------------------
 
 
+def tooth_profile_problems(identification: Mapping[str, Any], study: Study) -> list[str]:
+    """``identification.profile_*`` of ``config/faults.yaml`` against the sweep's study.
+
+    The tooth energy profile (:func:`gearcrack.signals.tooth_profile.tooth_energy_profile`)
+    spans at most the teeth of the averaged (pinion) shaft's gear, in bins no finer than the
+    TSA's samples per revolution, ceil(fs / f1) (:mod:`gearcrack.signals.noise_study`).
+    """
+    where = "config/faults.yaml: identification"
+    teeth = study.pair.n_pinion
+    around, bins = identification["profile_teeth"], identification["profile_bins_per_tooth"]
+    samples = math.ceil(
+        study.settings.record.sample_rate_hz / shaft_frequency(study.gearbox) - 1e-9
+    )
+    problems = []
+    if around > teeth:
+        problems.append(
+            f"{where}.profile_teeth: {around} is more than the {teeth} teeth of the pinion "
+            f"of study '{study.name}'"
+        )
+    if teeth * bins > samples:
+        problems.append(
+            f"{where}.profile_bins_per_tooth: {teeth} teeth x {bins} bins is more than the "
+            f"{samples} samples per revolution of study '{study.name}'s record "
+            f"(at most {samples // teeth} bins per tooth)"
+        )
+    return problems
+
+
 def workflow_problems(
     config: Mapping[str, Any],
     studies: Mapping[str, Any],
