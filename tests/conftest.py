@@ -9,6 +9,7 @@ from pathlib import Path
 
 import matplotlib
 import pytest
+import yaml
 
 from gearcrack.mechanics import fillet_stiffness
 from gearcrack.mechanics.crack_rules import THESIS_RULES
@@ -47,3 +48,22 @@ def thesis_fillet_model(thesis_pair, thesis_gearbox) -> fillet_stiffness.FilletM
 def thesis_study() -> config.Study:
     """The shipped thesis study, validated as the workflow validates it."""
     return config.load_study(ROOT / "config" / "config.yaml", "thesis", root=ROOT)
+
+
+def gearbox_edit(study: str, source: str, path: str, value):
+    """A config edit ``(cfg, root)``: ``study`` gets gearbox ``source`` with ``path = value``.
+
+    The edited copy is ``root``'s config/gearboxes/bad.yaml; ``path`` is a dotted key.
+    """
+
+    def edit(cfg, root):
+        box = config.load_yaml(root / source)
+        *parents, last = path.split(".")
+        node = box
+        for key in parents:
+            node = node[key]
+        node[last] = value
+        (root / "config/gearboxes/bad.yaml").write_text(yaml.safe_dump(box, sort_keys=False))
+        cfg["study_settings"][study]["gearbox"] = "config/gearboxes/bad.yaml"
+
+    return edit

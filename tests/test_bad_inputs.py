@@ -24,7 +24,7 @@ import yaml
 
 from gearcrack.study import config, front_office, guards
 
-from .conftest import ROOT
+from .conftest import ROOT, gearbox_edit
 from .regression import copy_working_tree, run_snakemake
 
 pytestmark = pytest.mark.workflow
@@ -109,18 +109,7 @@ def sweep(**settings):
 
 def gearbox(path: str, value):
     """The quick study's gearbox file with ``PATH = value`` (a copy, config/gearboxes/bad.yaml)."""
-
-    def edit(cfg, root):
-        box = config.load_yaml(root / GEARBOX)
-        *parents, last = path.split(".")
-        node = box
-        for key in parents:
-            node = node[key]
-        node[last] = value
-        (root / "config/gearboxes/bad.yaml").write_text(yaml.safe_dump(box, sort_keys=False))
-        cfg["study_settings"][STUDY]["gearbox"] = "config/gearboxes/bad.yaml"
-
-    return edit
+    return gearbox_edit(STUDY, GEARBOX, path, value)
 
 
 def gearbox_file(make):

@@ -14,7 +14,7 @@ import yaml
 
 from gearcrack.study import config
 
-from .conftest import ROOT
+from .conftest import ROOT, gearbox_edit
 from .regression import copy_working_tree, run_snakemake
 
 pytestmark = pytest.mark.workflow
@@ -48,17 +48,7 @@ def growth(key: str, value):
 
 
 def gearbox(path: str, value):
-    def edit(cfg, root):
-        box = config.load_yaml(root / GEARBOX)
-        *parents, last = path.split(".")
-        node = box
-        for key in parents:
-            node = node[key]
-        node[last] = value
-        (root / "config/gearboxes/bad.yaml").write_text(yaml.safe_dump(box, sort_keys=False))
-        cfg["study_settings"][STUDY]["gearbox"] = "config/gearboxes/bad.yaml"
-
-    return edit
+    return gearbox_edit(STUDY, GEARBOX, path, value)
 
 
 PARIS_C = "material.paris_coefficient_m_per_cycle_mpa_sqrt_m"
