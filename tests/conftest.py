@@ -4,6 +4,7 @@ The tests run without the slow and workflow-marked tests by default (``pytest``,
 loop: ``addopts`` in pyproject.toml); ``make test`` runs them all (``pytest -m ""``).
 """
 
+import copy
 import math
 from pathlib import Path
 
@@ -67,3 +68,21 @@ def gearbox_edit(study: str, source: str, path: str, value):
         cfg["study_settings"][study]["gearbox"] = "config/gearboxes/bad.yaml"
 
     return edit
+
+
+def coarse_thesis_config(workflow_config: dict, study: str, *, levels_per_job: int) -> dict:
+    """The workflow configuration with one study: the thesis's on a 1 mm crack grid (8 levels).
+
+    One sample crack, the healthy and 0.5 % levels as baseline, no validation against the
+    thesis (its grid is not the thesis's); the other settings the thesis study's.
+    """
+    cfg = copy.deepcopy(workflow_config)
+    settings = copy.deepcopy(cfg["study_settings"]["thesis"])
+    settings["crack"] |= {"q1_step_m": 1.0e-3, "q2_step_m": 1.0e-3, "extra_levels_percent": [0.5]}
+    settings["crack"]["sample_cracks_m"] = [[1.4e-3, 0]]
+    settings["analysis"]["baseline_levels_percent"] = [0, 0.5]
+    settings["validation"] = {"against_thesis": False}
+    settings["dynamics"]["levels_per_job"] = levels_per_job
+    cfg["study_settings"] = {study: settings}
+    cfg["studies"] = [study]
+    return cfg

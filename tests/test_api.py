@@ -1,6 +1,5 @@
 """The Python API gives the numbers the workflow writes (gearcrack.study.api)."""
 
-import copy
 import doctest
 import os
 
@@ -12,7 +11,7 @@ import gearcrack
 from gearcrack.study import api, config
 from gearcrack.study.gearbox import shaft_frequency
 
-from .conftest import ROOT
+from .conftest import ROOT, coarse_thesis_config
 from .regression import copy_working_tree, run_snakemake
 
 STUDY = "api_check"
@@ -23,15 +22,7 @@ def built(tmp_path_factory, workflow_config):
     """A small study (8 crack levels of the thesis gearbox) built by the workflow."""
     root = tmp_path_factory.mktemp("api")
     copy_working_tree(ROOT, root, skip=("tests/", "results/"))
-    cfg = copy.deepcopy(workflow_config)
-    settings = copy.deepcopy(cfg["study_settings"]["thesis"])
-    settings["crack"] |= {"q1_step_m": 1.0e-3, "q2_step_m": 1.0e-3, "extra_levels_percent": [0.5]}
-    settings["crack"]["sample_cracks_m"] = [[1.4e-3, 0]]
-    settings["analysis"]["baseline_levels_percent"] = [0, 0.5]
-    settings["validation"] = {"against_thesis": False}
-    settings["dynamics"]["levels_per_job"] = 4
-    cfg["study_settings"] = {STUDY: settings}
-    cfg["studies"] = [STUDY]
+    cfg = coarse_thesis_config(workflow_config, STUDY, levels_per_job=4)
     (root / "config/config.yaml").write_text(yaml.safe_dump(cfg))
     targets = [f"results/{STUDY}/{name}.nc" for name in ("stiffness", "signals", "indicators")]
     result = run_snakemake(root, "-j2", *targets)

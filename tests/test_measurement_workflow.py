@@ -5,7 +5,6 @@ is also the measurement's ``estimate.study``: ``snakemake -j2 measurements`` bui
 study's signals and every output of the measurement, and nothing else.
 """
 
-import copy
 import math
 
 import numpy as np
@@ -17,7 +16,7 @@ from gearcrack.signals import indicators as ind
 from gearcrack.signals import noise as nz
 from gearcrack.study import api
 
-from .conftest import ROOT
+from .conftest import ROOT, coarse_thesis_config
 from .regression import copy_working_tree, run_snakemake
 
 pytestmark = pytest.mark.workflow
@@ -27,15 +26,7 @@ LEVELS = (31.0, 47.0)  # the cracked records' true levels (between the coarse gr
 
 
 def _config(workflow_config):
-    cfg = copy.deepcopy(workflow_config)
-    settings = copy.deepcopy(cfg["study_settings"]["thesis"])
-    settings["crack"] |= {"q1_step_m": 1.0e-3, "q2_step_m": 1.0e-3, "extra_levels_percent": [0.5]}
-    settings["crack"]["sample_cracks_m"] = [[1.4e-3, 0]]
-    settings["analysis"]["baseline_levels_percent"] = [0, 0.5]
-    settings["validation"] = {"against_thesis": False}
-    settings["dynamics"]["levels_per_job"] = 8
-    cfg["study_settings"] = {STUDY: settings}
-    cfg["studies"] = [STUDY]
+    cfg = coarse_thesis_config(workflow_config, STUDY, levels_per_job=8)
     cfg["sweep_settings"] = {}
     return cfg
 
