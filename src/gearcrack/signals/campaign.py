@@ -70,7 +70,7 @@ from gearcrack.signals import indicators as ind
 from gearcrack.signals import noise as nz
 from gearcrack.signals import residuals as res
 from gearcrack.signals import tsa as tsa_mod
-from gearcrack.signals.tooth_profile import tooth_energy_profile
+from gearcrack.signals.tooth_profile import profile_names, tooth_energy_profile
 
 __all__ = [
     "NOISY_INDICATORS",
@@ -369,7 +369,7 @@ def noisy_indicators(
     sigma0 = np.full((snrs.size, n_real, len(NOISY_SIGNALS)), np.nan)
     profiles = None
     if profile is not None:
-        features = profile[0] * profile[1] + 1
+        features = len(profile_names(*profile))
         profiles = np.full((snrs.size, n_real, len(PROFILE_SIGNALS), x.shape[0], features), np.nan)
     for si, snr in enumerate(snrs.tolist()):
         if math.isinf(snr):

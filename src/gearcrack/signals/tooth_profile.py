@@ -72,8 +72,8 @@ def tooth_energy_profile(
     fine = teeth * bins_per_tooth
     offset = (np.arange(n)[None, :] * fine - first[:, None] * bins_per_tooth * n) % (fine * n)
     index = offset // n
-    inside = index < teeth_around * bins_per_tooth
     bins = teeth_around * bins_per_tooth
+    inside = index < bins
     rows = np.broadcast_to(np.arange(energy.shape[0])[:, None], index.shape)
     shares = np.zeros((energy.shape[0], bins))
     np.add.at(shares, (rows[inside], index[inside]), energy[inside])
