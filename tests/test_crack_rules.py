@@ -153,22 +153,71 @@ def test_tapered_shear_against_an_independent_quadrature(thesis_pair):
     )
 
 
-def test_compliance_rule_is_the_handbook_energy_of_the_projected_crack(thesis_pair):
-    """alpha_1 = 0 (no normal force): Delta C = c_handbook(a, W = 2 x_0) M^2 / L exactly."""
+def _tip_strip(m, lengths, alpha1):
+    """(d, W, M) of the strip at each crack tip, independently of crack_rules (alpha_1 scalar)."""
+    x0, y0 = m.crack_start()
+    tip_x = x0 - lengths * math.sin(CRACK_ANGLE)
+    tip_y = y0 + lengths * math.cos(CRACK_ANGLE)
+    half = m.pinion.half_thickness_at(tip_y)
+    x_f, y_f, _ = m.pinion.involute(np.array(-alpha1))
+    crossing = float(y_f - x_f * math.tan(alpha1))
+    return half - tip_x, 2 * half, math.cos(alpha1) * (crossing - tip_y)
+
+
+def test_open_crack_releases_the_tip_strips_energy_over_its_depth(thesis_pair):
+    """alpha_1 = 0 (no normal force), crack open all along: Delta C = (2L/E) int K(d)^2 dd.
+
+    An independent quadrature over the strip's depth d (the change of variables that dd/dq
+    stands for), on 20,001 crack lengths, with the handbook's K of the tip's strip.
+    """
     m = model(thesis_pair, DEFAULT)
     crack = Crack(0.4 * m.q1_max(CRACK_ANGLE), 0.0, CRACK_ANGLE)
-    added = crack_rules.crack_compliance(m, np.array([0.0]), [crack])
-    x0, y0 = m.crack_start()
-    x_f, y_f, _ = m.pinion.involute(np.array(0.0))
-    moment = float(y_f) - y0
-    depth = crack.q1 * math.sin(CRACK_ANGLE)
-    per_thickness = handbook.compliance("bending", depth, 2 * x0, thesis_pair.youngs_modulus)
-    assert float(added[0, 0]) == pytest.approx(
-        per_thickness * moment**2 / thesis_pair.face_width, rel=1e-9
+    added = float(crack_rules.crack_compliance(m, np.array([0.0]), [crack])[0, 0])
+    depth, width, moment = _tip_strip(m, np.linspace(0, crack.q1, 20001), 0.0)
+    assert np.all(moment > 0) and np.all(np.diff(depth) > 0)
+    k = handbook.stress_intensity("bending", depth, width, moment) / thesis_pair.face_width
+    expected = 2 * thesis_pair.face_width / thesis_pair.youngs_modulus * np.trapezoid(k**2, depth)
+    assert added == pytest.approx(expected, rel=1e-5)
+    # The crack projected on the section through its start (the rule this one replaced)
+    # releases 3 times as much: the tip's strip is shallower than the projection.
+    projected = handbook.compliance(
+        "bending", crack.q1 * math.sin(CRACK_ANGLE), 2 * m.crack_start()[0], m.pair.youngs_modulus
+    ) * (moment[0] ** 2 / thesis_pair.face_width)
+    assert projected > 2 * added
+
+
+def test_closed_crack_releases_only_the_sliding_mode(thesis_pair):
+    """A load below the tip's height closes a deep crack, which then releases mode II only.
+
+    Past the length where the tip strip's K reaches 0: K_II = 1.1215 sigma sin(nu) cos(nu)
+    sqrt(pi q) / L.
+    """
+    m = model(thesis_pair, DEFAULT)
+    alpha1 = float(contact_alpha1(thesis_pair, np.array([0.0]))[0])
+    crack = crack_at(m.q1_max(CRACK_ANGLE), 79, CRACK_ANGLE)
+    total = crack.q1 + crack.q2
+    lengths = np.linspace(0, total, 200001)
+    depth, width, moment = _tip_strip(m, lengths, alpha1)
+    normal = -math.sin(alpha1)
+    k_open = (
+        handbook.stress_intensity("bending", depth, width, moment)
+        + handbook.stress_intensity("tension", depth, width, normal)
+    ) / thesis_pair.face_width
+    closing = int(np.argmax(k_open[1:] <= 0)) + 1
+    assert 0 < lengths[closing] < total  # open near the mouth, closed at the tip
+    sigma = 6 * moment / width**2 + normal / width
+    k_ii = 1.1215 * sigma * 0.5 * np.sqrt(math.pi * lengths) / thesis_pair.face_width
+    released = np.trapezoid(k_open[:closing] ** 2, depth[:closing]) + np.trapezoid(
+        k_ii[closing:] ** 2, lengths[closing:]
     )
+    expected = 2 * thesis_pair.face_width / thesis_pair.youngs_modulus * released
+    added = float(crack_rules.crack_compliance(m, np.array([alpha1]), [crack])[0, 0])
+    assert added == pytest.approx(expected, rel=1e-3)
+    # Ignoring the closure (the open strip all along) would be several times as compliant.
+    assert np.trapezoid(k_open[1:-200] ** 2, depth[1:-200]) > 3 * released
 
 
-def test_compliance_rule_grows_with_the_crack_and_never_severs(thesis_pair):
+def test_compliance_rule_grows_with_the_crack(thesis_pair):
     m = model(thesis_pair, DEFAULT)
     q1_max = m.q1_max(CRACK_ANGLE)
     cracks = [crack_at(q1_max, p, CRACK_ANGLE) for p in (0, 10, 25, 50, 65, 79)]
@@ -198,3 +247,39 @@ def test_healthy_tooth_within_5_percent_of_the_fe(thesis_pair):
     old = 1 / ff.single_tooth_compliance(model(thesis_pair, THESIS_RULES), alpha1, **QUADRATURE)[0]
     assert np.all(np.abs(ours / fe - 1) < 0.05)
     assert np.any(np.abs(old / fe - 1) > 0.05)
+
+
+@pytest.mark.slow
+def test_cracked_tooth_against_the_fe(thesis_pair):
+    """The issue-24 targets the rule meets on the thesis pinion, and where its crack closes.
+
+    25 % crack: within 10 % of our FE at every position (Tian's rule misses). 50 % crack:
+    within 10 % over the upper part of the path (from 0.6). Whether the crack is open at its
+    tip agrees with the FE's crack faces (K_I > 0) at 10 of 11 positions at 50 % and 79 %.
+    """
+    m = model(thesis_pair, DEFAULT)
+    positions = np.linspace(0, 1, 11)
+    alpha1 = contact_alpha1(thesis_pair, positions)
+    spacing = 0.05 * thesis_pair.module
+    healthy = cracked_tooth.tooth_response(m, alpha1, None, spacing=spacing, plane="stress")
+    x_f, y_f, _ = m.pinion.involute(-alpha1)
+    crossing = y_f - x_f * np.tan(alpha1)
+    tip = crack_rules._TipSection(m, crossing, np.cos(alpha1), np.sin(alpha1))
+    for percent in (25, 50, 79):
+        crack = crack_at(m.q1_max(CRACK_ANGLE), percent, CRACK_ANGLE)
+        cracked = cracked_tooth.tooth_response(
+            m, alpha1, cracked_tooth.straight_crack(m, crack), spacing=spacing, plane="stress"
+        )
+        fe = 1 / cracked_tooth.cracked_compliance(healthy, cracked)
+        ours = 1 / ff.single_tooth_compliance(m, alpha1, [crack], **QUADRATURE)[0]
+        error = np.abs(ours / fe - 1)
+        if percent == 25:
+            tian = model(thesis_pair, CrackRules("tian", "centre_line", "tapered"))
+            old = 1 / ff.single_tooth_compliance(tian, alpha1, [crack], **QUADRATURE)[0]
+            assert np.all(error < 0.10)
+            assert np.any(np.abs(old / fe - 1) > 0.10)
+            continue
+        if percent == 50:
+            assert np.all(error[positions >= 0.6 - 1e-9] < 0.10)
+        opened = tip.at(np.full(alpha1.shape, crack.q1 + crack.q2), CRACK_ANGLE)[0] > 0
+        assert np.sum(opened == (cracked.k_i > 0)) >= 10

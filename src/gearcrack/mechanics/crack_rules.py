@@ -27,15 +27,29 @@ reference (:mod:`gearcrack.mechanics.cracked_tooth`); each is a ``stiffness`` se
     severs the tooth near its tip (modelling note 19).  ``compliance``: the sections stay whole
     and the crack adds its own compliance, from its stress intensity factor through the
     energy-release rate (Irwin; the local flexibility of a cracked beam, Dimarogonas &
-    Paipetis 1983, *Analytical Methods in Rotor Dynamics*, ch. 5): the crack, projected on the
-    section through its start (depth a = q sin(nu) of the width W = 2 x_0), as an edge crack of
-    the handbook strip (:mod:`gearcrack.mechanics.handbook`) under that section's bending
-    moment M and normal force N per unit mesh force,
+    Paipetis 1983, *Analytical Methods in Rotor Dynamics*, ch. 5).  At crack length q the tip
+    (x_t, y_t) lies on the section of height y_t, of width W = 2 h(y_t); the material between
+    the loaded flank and the crack below the tip is a flap whose lower end is free, so that
+    section is an edge-cracked strip (:mod:`gearcrack.mechanics.handbook`) of depth
+    d = h(y_t) - x_t, the ligament the rest, under the section's own bending moment M and
+    normal force N per unit mesh force:
 
-        K(a) = [6 M / W^2 F_b(a/W) + N / W F_t(a/W)] sqrt(pi a) / L,
-        Delta C = (2 L / E) int_0^a max(K, 0)^2 ds
+        K(q) = [6 M / W^2 F_b(d/W) + N / W F_t(d/W)] sqrt(pi d) / L.
 
-    (a negative K closes the crack, which then adds nothing).  It never severs the tooth.
+    The strip releases G = K^2 / E per unit growth of its depth, and d grows by
+    dd/dq = sin(nu) + cos(nu) dh/dy per unit growth of the crack, so an open crack (K > 0)
+    releases K^2 dd/dq / E per unit length.  A crack whose K would be negative is closed: its
+    faces carry the section's normal stress sigma = 6 M / W^2 + N / W, and with frictionless
+    faces only the shear traction sigma sin(nu) cos(nu) on the crack's plane is released, a
+    mode II edge crack of length q in the half-plane (first order for a crack inclined to the
+    stress; free-edge factor 1.1215, Tada, Paris & Irwin), K_II = 1.1215 sigma sin(nu) cos(nu)
+    sqrt(pi q) / L.  So
+
+        Delta C = (2 L / E) [int_open K^2 (dd/dq) dq + int_closed K_II^2 dq].
+
+    The loads sit in the section's moment, so a contact near or below the tip's height closes
+    the crack there, as the finite-element crack faces do (:mod:`gearcrack.mechanics.
+    cracked_tooth`).  Modelling note 32 sets it beside our FE.
 """
 
 from __future__ import annotations
@@ -56,8 +70,14 @@ SECTION_RULES = ("tian", "compliance")
 READING_POINTS = ("contact", "centre_line")
 SHEAR_MODELS = ("uniform", "tapered")
 
-#: Gauss-Legendre nodes of the crack's energy integral (smooth in the crack depth).
+#: Gauss-Legendre nodes of each part (open, closed) of the crack's energy integral.
 ENERGY_NODES = 24
+
+#: Bisection steps for the length at which the crack closes (2^-40 of the crack's length).
+BISECTIONS = 40
+
+#: K / (sigma sqrt(pi a)) of a shallow edge crack in a half-plane (Tada, Paris & Irwin).
+EDGE_FACTOR = 1.1215
 
 
 @dataclass(frozen=True)
@@ -161,26 +181,95 @@ def fillet_shear(u, taper, y, lever_a, lever_b, cos1):
     )
 
 
+def flank_slope(profile, height: FloatArray) -> FloatArray:
+    """dh/dy of the loaded flank at ``height`` (fillet and involute; 0 below the fillet) [-].
+
+    The derivative of :meth:`~gearcrack.mechanics.profile.ToothProfile.section_table`'s
+    half-thickness, interpolated linearly between its points.
+    """
+    table_y, table_h = profile.section_table()
+    return np.interp(height, table_y, np.gradient(table_h, table_y), left=0.0)
+
+
+class _TipSection:
+    """The strip at the crack tip of :func:`crack_compliance`, per crack length q [m].
+
+    ``moment_lever`` = y_x - y_t times cos(alpha_1) is the section's bending moment per unit
+    mesh force, with ``normal`` = -sin(alpha_1) its normal force (compression when
+    alpha_1 > 0); both broadcast against q.
+    """
+
+    def __init__(self, model, crossing: FloatArray, cos1: FloatArray, sin1: FloatArray):
+        self.profile = model.pinion
+        self.x0, self.y0 = model.crack_start()
+        self.crossing, self.cos1, self.normal = crossing, cos1, -sin1
+        self.face_width = model.pair.face_width
+
+    def at(self, q: FloatArray, angle: float):
+        """(K of the open strip, K_II of the closed crack, dd/dq) at crack lengths ``q``."""
+        tip_x = self.x0 - q * math.sin(angle)
+        tip_y = self.y0 + q * math.cos(angle)
+        half = self.profile.half_thickness_at(tip_y)
+        width, depth = 2 * half, half - tip_x
+        moment = self.cos1 * (self.crossing - tip_y)
+        bending = 6 * moment / width**2
+        tension = self.normal / width
+        ratio = depth / width
+        root = np.sqrt(math.pi * np.maximum(depth, 0.0))
+        opened = (
+            bending * handbook.geometry_factor("bending", ratio)
+            + tension * handbook.geometry_factor("tension", ratio)
+        ) * root
+        surface = bending + tension
+        closed = EDGE_FACTOR * surface * math.sin(angle) * math.cos(angle) * np.sqrt(math.pi * q)
+        growth = math.sin(angle) + math.cos(angle) * flank_slope(self.profile, tip_y)
+        return opened / self.face_width, closed / self.face_width, growth
+
+
+def _closing_length(section: _TipSection, length: FloatArray, angle: float) -> FloatArray:
+    """Crack length q_c in [0, length] up to which the tip strip's K is positive (open).
+
+    K changes sign at most once along a straight crack under one load (the moment at the tip
+    falls as the tip rises); bisection.
+    """
+    lo = np.zeros(np.broadcast_shapes(length.shape, section.crossing.shape))
+    hi = np.broadcast_to(length, lo.shape).copy()
+    open_at_end = section.at(hi, angle)[0] > 0
+    for _ in range(BISECTIONS):
+        mid = (lo + hi) / 2
+        opened = section.at(mid, angle)[0] > 0
+        lo, hi = np.where(opened, mid, lo), np.where(opened, hi, mid)
+    return np.where(open_at_end, length, (lo + hi) / 2)
+
+
 def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
     """The ``compliance`` rule's crack compliance per unit mesh force, shape (C, A) [m/N].
 
-    Per crack (C) and contact alpha_1 (A), the module docstring's Delta C of the crack
-    projected on the section through its start.
+    Per crack (C) and contact alpha_1 (A), the module docstring's Delta C: Gauss-Legendre over
+    the open part [0, q_c] and the closed part [q_c, q] of each straight crack.
     """
-    pair, profile = model.pair, model.pinion
+    profile, pair = model.pinion, model.pair
     alpha1 = np.asarray(alpha1, dtype=float).ravel()
-    x0, y0 = model.crack_start()
-    width = 2 * x0
-    depth = np.array([[(c.q1 + c.q2) * math.sin(c.angle)] for c in cracks])  # (C, 1)
     x_f, y_f, _ = profile.involute(-alpha1)
     crossing = y_f - x_f * np.tan(alpha1)
-    moment = np.cos(alpha1) * (crossing - y0)  # N m per N, about the section's centre
-    normal = -np.sin(alpha1)  # N per N (compression while alpha_1 > 0)
+    angles = {c.angle for c in cracks}
+    if len(angles) != 1:
+        raise ValueError(f"the cracks of one call share one angle, not {sorted(angles)}")
+    (angle,) = angles
+    length = np.array([[c.q1 + c.q2] for c in cracks])  # (C, 1)
+    section = _TipSection(model, crossing[None, :], np.cos(alpha1), np.sin(alpha1))
+    q_c = _closing_length(section, length, angle)[..., None]  # (C, A, 1)
     nodes, weights = np.polynomial.legendre.leggauss(ENERGY_NODES)
-    s = depth[..., None] * (nodes + 1) / 2  # (C, 1, n)
-    root = np.sqrt(math.pi * s)
-    bending = handbook.geometry_factor("bending", s / width) * 6 / width**2 * root
-    tension = handbook.geometry_factor("tension", s / width) / width * root
-    k = (bending * moment[None, :, None] + tension * normal[None, :, None]) / pair.face_width
-    energy = np.sum(weights * np.maximum(k, 0.0) ** 2, axis=-1) * depth / 2
+    section = _TipSection(
+        model, crossing[None, :, None], np.cos(alpha1)[:, None], np.sin(alpha1)[:, None]
+    )
+    ends = length[..., None]
+    q_open = q_c * (nodes + 1) / 2
+    opened, _, growth = section.at(q_open, angle)
+    q_closed = q_c + (ends - q_c) * (nodes + 1) / 2
+    _, closed, _ = section.at(q_closed, angle)
+    energy = (
+        np.sum(weights * opened**2 * growth, axis=-1) * q_c[..., 0] / 2
+        + np.sum(weights * closed**2, axis=-1) * (ends - q_c)[..., 0] / 2
+    )
     return 2 * pair.face_width / pair.youngs_modulus * energy
