@@ -11,6 +11,7 @@ from gearcrack.mechanics.crack_rules import THESIS_RULES, CrackRules
 from gearcrack.mechanics.stiffness import Crack
 from gearcrack.mechanics.verification import contact_alpha1, crack_at
 from gearcrack.study import config
+from gearcrack.study.gearbox import gear_pair
 from gearcrack.study.settings import packaged_schema, section
 
 from .conftest import CRACK_ANGLE, ROOT
@@ -283,3 +284,22 @@ def test_cracked_tooth_against_the_fe(thesis_pair):
             assert np.all(error[positions >= 0.6 - 1e-9] < 0.10)
         opened = tip.at(np.full(alpha1.shape, crack.q1 + crack.q2), CRACK_ANGLE)[0] > 0
         assert np.sum(opened == (cracked.k_i > 0)) >= 10
+
+
+@pytest.mark.parametrize("gearbox", ["thesis", "example_metric"])
+def test_a_crack_closes_once_as_it_grows(gearbox):
+    """The premise of crack_rules._closing_length: the tip strip's K changes sign once.
+
+    Along a straight crack under one load it is positive, then negative, never back.
+    """
+    gb = config.load_gearbox(ROOT / f"config/gearboxes/{gearbox}.yaml")
+    pair = gear_pair(gb)
+    m = ff.model_from_gearbox(pair, gb, DEFAULT)
+    alpha1 = np.linspace(pair.alpha1_start, pair.alpha1_end, 200)
+    x_f, y_f, _ = m.pinion.involute(-alpha1)
+    tip = crack_rules._TipSection(m, y_f - x_f * np.tan(alpha1), np.cos(alpha1), np.sin(alpha1))
+    largest = crack_at(m.q1_max(CRACK_ANGLE), 79, CRACK_ANGLE)
+    lengths = np.linspace(1e-7, largest.q1 + largest.q2, 2000)
+    opened = np.array([tip.at(np.full(alpha1.shape, q), CRACK_ANGLE)[0] > 0 for q in lengths])
+    assert np.all(np.diff(opened.astype(int), axis=0) <= 0)
+    assert opened[0].all() and not opened[-1].all()  # both states occur

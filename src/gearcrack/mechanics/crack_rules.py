@@ -181,16 +181,6 @@ def fillet_shear(u, taper, y, lever_a, lever_b, cos1):
     )
 
 
-def flank_slope(profile, height: FloatArray) -> FloatArray:
-    """dh/dy of the loaded flank at ``height`` (fillet and involute; 0 below the fillet) [-].
-
-    The derivative of :meth:`~gearcrack.mechanics.profile.ToothProfile.section_table`'s
-    half-thickness, interpolated linearly between its points.
-    """
-    table_y, table_h = profile.section_table()
-    return np.interp(height, table_y, np.gradient(table_h, table_y), left=0.0)
-
-
 class _TipSection:
     """The strip at the crack tip of :func:`crack_compliance`, per crack length q [m].
 
@@ -222,24 +212,25 @@ class _TipSection:
         ) * root
         surface = bending + tension
         closed = EDGE_FACTOR * surface * math.sin(angle) * math.cos(angle) * np.sqrt(math.pi * q)
-        growth = math.sin(angle) + math.cos(angle) * flank_slope(self.profile, tip_y)
+        growth = math.sin(angle) + math.cos(angle) * self.profile.half_thickness_slope_at(tip_y)
         return opened / self.face_width, closed / self.face_width, growth
 
 
-def _closing_length(section: _TipSection, length: FloatArray, angle: float) -> FloatArray:
-    """Crack length q_c in [0, length] up to which the tip strip's K is positive (open).
+def _closing_length(section: _TipSection, longest: float, angle: float) -> FloatArray:
+    """Crack length q_c in [0, longest] up to which the tip strip's K is positive (open).
 
     K changes sign at most once along a straight crack under one load (the moment at the tip
-    falls as the tip rises); bisection.
+    falls as the tip rises), so q_c depends on the load alone and a shorter crack is open up to
+    min(q_c, its length); bisection.
     """
-    lo = np.zeros(np.broadcast_shapes(length.shape, section.crossing.shape))
-    hi = np.broadcast_to(length, lo.shape).copy()
+    hi = np.full(np.shape(section.crossing), longest)
+    lo = np.zeros_like(hi)
     open_at_end = section.at(hi, angle)[0] > 0
     for _ in range(BISECTIONS):
         mid = (lo + hi) / 2
         opened = section.at(mid, angle)[0] > 0
         lo, hi = np.where(opened, mid, lo), np.where(opened, hi, mid)
-    return np.where(open_at_end, length, (lo + hi) / 2)
+    return np.where(open_at_end, longest, (lo + hi) / 2)
 
 
 def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
@@ -257,8 +248,8 @@ def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
         raise ValueError(f"the cracks of one call share one angle, not {sorted(angles)}")
     (angle,) = angles
     length = np.array([[c.q1 + c.q2] for c in cracks])  # (C, 1)
-    section = _TipSection(model, crossing[None, :], np.cos(alpha1), np.sin(alpha1))
-    q_c = _closing_length(section, length, angle)[..., None]  # (C, A, 1)
+    section = _TipSection(model, crossing, np.cos(alpha1), np.sin(alpha1))
+    q_c = np.minimum(_closing_length(section, float(length.max()), angle), length)[..., None]
     nodes, weights = np.polynomial.legendre.leggauss(ENERGY_NODES)
     section = _TipSection(
         model, crossing[None, :, None], np.cos(alpha1)[:, None], np.sin(alpha1)[:, None]

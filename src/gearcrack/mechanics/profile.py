@@ -36,6 +36,10 @@ FloatArray = NDArray[np.float64]
 CRITICAL_TANGENT_ANGLE = math.radians(30.0)
 
 
+#: Points of the fillet and of the involute in the flank's section table.
+SECTION_TABLE_POINTS = 801
+
+
 @dataclass(frozen=True)
 class ToothProfile:
     """One gear's rack-generated tooth (zero profile shift).
@@ -222,13 +226,42 @@ class ToothProfile:
         below = np.sqrt(np.maximum(self.root_radius**2 - y**2, 0.0))
         return np.where(y > table_y[-1], 0.0, np.where(y < table_y[0], below, inside))
 
-    def section_table(self, points: int = 801) -> tuple[FloatArray, FloatArray]:
-        """Heights (ascending) and half thicknesses of the loaded flank, root to tip."""
+    def half_thickness_slope_at(self, y: FloatArray) -> FloatArray:
+        """dh/dy of :meth:`half_thickness_at` on the flank (fillet and involute) [-].
+
+        The table's derivative, interpolated linearly between its points; 0 outside the flank.
+        """
+        table_y, _ = self.section_table()
+        return np.interp(y, table_y, self._section_slope, left=0.0, right=0.0)
+
+    def section_table(self, points: int = SECTION_TABLE_POINTS) -> tuple[FloatArray, FloatArray]:
+        """Heights (ascending) and half thicknesses of the loaded flank, root to tip.
+
+        ``points`` on the fillet and as many on the involute; the default table is computed
+        once per profile (read-only arrays).
+        """
+        if points == SECTION_TABLE_POINTS:
+            return self._section_table
+        return self._flank_points(points)
+
+    def _flank_points(self, points: int) -> tuple[FloatArray, FloatArray]:
         s = np.linspace(*self.fillet_range, points)[::-1]
         fx, fy, _, _ = self.fillet(s)
         alpha = np.linspace(self.alpha_form, self.alpha_tip, points)[1:]
         ix, iy, _ = self.involute(alpha)
         return np.concatenate([fy, iy]), np.concatenate([fx, ix])
+
+    @cached_property
+    def _section_table(self) -> tuple[FloatArray, FloatArray]:
+        table = self._flank_points(SECTION_TABLE_POINTS)
+        for array in table:
+            array.flags.writeable = False
+        return table
+
+    @cached_property
+    def _section_slope(self) -> FloatArray:
+        table_y, table_h = self.section_table()
+        return np.gradient(table_h, table_y)
 
     def outline(self, points: int = 60) -> FloatArray:
         """Closed polygon (N, 2) of the tooth above the root circle, right root to left root.

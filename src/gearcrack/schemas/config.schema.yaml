@@ -426,8 +426,9 @@ $defs:
               fillet_foundation only: what a crack takes from the tooth.  tian: the thesis's
               section rule (every section above the crack's start loses what lies beyond the
               line from the crack tip parallel to the centre line); compliance: whole sections
-              plus the crack's own compliance from its stress intensity factor (the handbook's
-              edge-cracked strip, by the energy-release rate)
+              plus the crack's own compliance from its stress intensity factor, by the
+              energy-release rate: the section through the crack tip as the handbook's
+              edge-cracked strip, a closed crack releasing only its sliding mode
             enum: [tian, compliance]
             default: compliance
           reading_point:
