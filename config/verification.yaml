@@ -30,12 +30,13 @@ sif:
   width_m: 0.01
   half_length_m: 0.03
   a_over_w: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+  shear_a_over_w: [0.9, 0.95, 0.98]  # in-plane shear: the deep-crack limit of K_II
   element_sizes_of_width: [0.05, 0.025, 0.0125]  # two refinements; the last gives sif.csv
   # The cracked pinion tooth: compliance increase against the energy-release integral of its K.
   tooth:
     gear: config/gearboxes/thesis.yaml
-    levels_percent: [5, 10, 15, 20, 25, 30, 35, 40, 45, 50]
-    contact_positions: [0.6, 0.8, 1.0]  # open crack (the faces do not touch there)
+    levels_percent: [5, 7.5, 10, 12.5, 15, 17.5, 20, 22.5, 25, 27.5, 30, 32.5, 35, 37.5, 40, 42.5, 45, 47.5, 50]
+    contact_positions: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]  # the faces touch on the lower path
 
 crack_path:
   # Lewicki & Ballarini (1997): their test gear with four rim thicknesses (backup ratios).

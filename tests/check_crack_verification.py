@@ -2,13 +2,16 @@
 
 Run from the workflow's directory after the target: ``python tests/check_crack_verification.py``.
 Exits non-zero, naming each miss: a K_I of our FE more than 3 % from the handbook (a/W 0.1-0.6,
-bending and tension), a last mesh refinement changing K_I by 2 % or more, a crack path whose
-outcome is not Lewicki & Ballarini's (tooth or rim fracture; "either" takes both).
+bending and tension) or a deep crack's K_II sqrt(b)/Q in shear more than 3 % from its limit, a
+last mesh refinement changing K by 2 % or more, a crack path whose outcome is not Lewicki &
+Ballarini's (tooth or rim fracture; "either" takes both).
 """
 
 import csv
 import sys
 from pathlib import Path
+
+from gearcrack.mechanics.crack_verification import DEEP_SHEAR_CASE
 
 TABLES = Path("results/verification")
 
@@ -22,7 +25,7 @@ def misses() -> list[str]:
     found = []
     for row in rows("sif.csv"):
         if (
-            row["case"] in ("bending K_I", "tension K_I")
+            row["case"] in ("bending K_I", "tension K_I", DEEP_SHEAR_CASE)
             and abs(float(row["relative_error"])) >= 0.03
         ):
             found.append(

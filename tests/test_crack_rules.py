@@ -190,8 +190,8 @@ def test_open_crack_releases_the_tip_strips_energy_over_its_depth(thesis_pair):
 def test_closed_crack_releases_only_the_sliding_mode(thesis_pair):
     """A load below the tip's height closes a deep crack, which then releases mode II only.
 
-    Past the length where the tip strip's K reaches 0: K_II = 1.1215 sigma sin(nu) cos(nu)
-    sqrt(pi q) / L.
+    Past the length where the tip strip's K reaches 0: K_II = 1.464 T / (L sqrt(W - d)), T the
+    load's component along the crack.
     """
     m = model(thesis_pair, DEFAULT)
     alpha1 = float(contact_alpha1(thesis_pair, np.array([0.0]))[0])
@@ -206,8 +206,8 @@ def test_closed_crack_releases_only_the_sliding_mode(thesis_pair):
     ) / thesis_pair.face_width
     closing = int(np.argmax(k_open[1:] <= 0)) + 1
     assert 0 < lengths[closing] < total  # open near the mouth, closed at the tip
-    sigma = 6 * moment / width**2 + normal / width
-    k_ii = 1.1215 * sigma * 0.5 * np.sqrt(math.pi * lengths) / thesis_pair.face_width
+    along = math.cos(alpha1) * math.sin(CRACK_ANGLE) - math.sin(alpha1) * math.cos(CRACK_ANGLE)
+    k_ii = 1.464 * along / np.sqrt(width - depth) / thesis_pair.face_width
     released = np.trapezoid(k_open[:closing] ** 2, depth[:closing]) + np.trapezoid(
         k_ii[closing:] ** 2, lengths[closing:]
     )
@@ -254,19 +254,18 @@ def test_healthy_tooth_within_5_percent_of_the_fe(thesis_pair):
 def test_cracked_tooth_against_the_fe(thesis_pair):
     """The issue-24 targets the rule meets on the thesis pinion, and where its crack closes.
 
-    25 % crack: within 10 % of our FE at every position (Tian's rule misses). 50 % crack:
-    within 10 % over the upper part of the path (from 0.6). Whether the crack is open at its
-    tip agrees with the FE's crack faces (K_I > 0) at 10 of 11 positions at 50 % and 79 %.
+    25 % crack: within 10 % of our FE at every position (Tian's rule misses); 50 %: within 10 %
+    from 0.4 of the path on (it misses below); 79 %: within 20 % everywhere.  Whether the crack
+    is open at its tip agrees with the FE's crack faces (K_I > 0) at 10 of 11 positions at 50 %
+    and 79 %.
     """
     m = model(thesis_pair, DEFAULT)
     positions = np.linspace(0, 1, 11)
     alpha1 = contact_alpha1(thesis_pair, positions)
     spacing = 0.05 * thesis_pair.module
     healthy = cracked_tooth.tooth_response(m, alpha1, None, spacing=spacing, plane="stress")
-    x_f, y_f, _ = m.pinion.involute(-alpha1)
-    crossing = y_f - x_f * np.tan(alpha1)
-    tip = crack_rules._TipSection(m, crossing, np.cos(alpha1), np.sin(alpha1))
-    for percent in (25, 50, 79):
+    tip = crack_rules.TipStrip(m, alpha1)
+    for percent, tolerance, start in ((25, 0.10, 0.0), (50, 0.10, 0.4), (79, 0.20, 0.0)):
         crack = crack_at(m.q1_max(CRACK_ANGLE), percent, CRACK_ANGLE)
         cracked = cracked_tooth.tooth_response(
             m, alpha1, cracked_tooth.straight_crack(m, crack), spacing=spacing, plane="stress"
@@ -274,21 +273,19 @@ def test_cracked_tooth_against_the_fe(thesis_pair):
         fe = 1 / cracked_tooth.cracked_compliance(healthy, cracked)
         ours = 1 / ff.single_tooth_compliance(m, alpha1, [crack], **QUADRATURE)[0]
         error = np.abs(ours / fe - 1)
+        assert np.all(error[positions >= start - 1e-9] < tolerance), (percent, error)
         if percent == 25:
             tian = model(thesis_pair, CrackRules("tian", "centre_line", "tapered"))
             old = 1 / ff.single_tooth_compliance(tian, alpha1, [crack], **QUADRATURE)[0]
-            assert np.all(error < 0.10)
             assert np.any(np.abs(old / fe - 1) > 0.10)
             continue
-        if percent == 50:
-            assert np.all(error[positions >= 0.6 - 1e-9] < 0.10)
         opened = tip.at(np.full(alpha1.shape, crack.q1 + crack.q2), CRACK_ANGLE)[0] > 0
         assert np.sum(opened == (cracked.k_i > 0)) >= 10
 
 
 @pytest.mark.parametrize("gearbox", ["thesis", "example_metric"])
 def test_a_crack_closes_once_as_it_grows(gearbox):
-    """The premise of crack_rules._closing_length: the tip strip's K changes sign once.
+    """The premise of crack_rules.TipStrip.closing_length: the tip strip's K changes sign once.
 
     Along a straight crack under one load it is positive, then negative, never back.
     """
@@ -296,8 +293,7 @@ def test_a_crack_closes_once_as_it_grows(gearbox):
     pair = gear_pair(gb)
     m = ff.model_from_gearbox(pair, gb, DEFAULT)
     alpha1 = np.linspace(pair.alpha1_start, pair.alpha1_end, 200)
-    x_f, y_f, _ = m.pinion.involute(-alpha1)
-    tip = crack_rules._TipSection(m, y_f - x_f * np.tan(alpha1), np.cos(alpha1), np.sin(alpha1))
+    tip = crack_rules.TipStrip(m, alpha1)
     largest = crack_at(m.q1_max(CRACK_ANGLE), 79, CRACK_ANGLE)
     lengths = np.linspace(1e-7, largest.q1 + largest.q2, 2000)
     opened = np.array([tip.at(np.full(alpha1.shape, q), CRACK_ANGLE)[0] > 0 for q in lengths])

@@ -171,3 +171,17 @@ def test_tooth_compliance_grows_as_the_energy_release_rate_says(tooth, thesis_pa
     k2 = np.mean([r.k_i**2 + r.k_ii**2 for r in responses], axis=0)
     expected = 2 * thesis_pair.face_width / thesis_pair.youngs_modulus * k2
     assert float(slope[0]) == pytest.approx(float(expected[0]), rel=0.05)
+
+
+def test_deep_crack_in_shear_reaches_the_handbooks_limit():
+    """a/W = 0.9 in shear: K_II sqrt(b) / Q within 1 % of the deep-crack limit, no K_I.
+
+    The limit is what the ``compliance`` crack rule takes for a closed crack's ligament.
+    """
+    result = fracture.strip_response("shear", 0.9, WIDTH, HALF, 0.025 * WIDTH, MATERIAL)
+    ligament = 0.1 * WIDTH
+    assert result.k_ii * math.sqrt(ligament) == pytest.approx(handbook.DEEP_SHEAR_FACTOR, rel=0.01)
+    assert abs(result.k_i) < 1e-3 * abs(result.k_ii)
+    beta = 1 - 1e-9
+    limit = math.sqrt(math.pi * beta * (1 - beta)) * float(handbook.shear_geometry_factor(beta))
+    assert handbook.DEEP_SHEAR_FACTOR == pytest.approx(limit, rel=1e-6)

@@ -23,6 +23,8 @@ rule crack_growth:
 
 
 rule sif_strip:
+    input:
+        code=CRACK_VERIFICATION_CODE,
     output:
         table="results/verification/sif.csv",
         convergence="results/verification/sif_convergence.csv",
@@ -47,6 +49,8 @@ rule sif_strip:
 
 
 rule sif_tooth:
+    input:
+        code=CRACK_VERIFICATION_CODE,
     output:
         "results/verification/sif_tooth.csv",
     log:
@@ -71,6 +75,8 @@ rule sif_tooth:
 
 
 rule crack_path_case:
+    input:
+        code=CRACK_VERIFICATION_CODE,
     output:
         "results/verification/crack_path/{path_case}.csv",
     log:
@@ -97,7 +103,8 @@ rule crack_path_case:
 
 rule crack_path_table:
     input:
-        expand("results/verification/crack_path/{path_case}.csv", path_case=PATH_CASES),
+        paths=expand("results/verification/crack_path/{path_case}.csv", path_case=PATH_CASES),
+        code=CRACK_VERIFICATION_CODE,
     output:
         "results/verification/crack_path.csv",
     log:
@@ -122,10 +129,7 @@ rule crack_verification_figures:
         sif="results/verification/sif.csv",
         tooth="results/verification/sif_tooth.csv",
         paths="results/verification/crack_path.csv",
-        code=[
-            "src/gearcrack/plotting/fig_sif.py",
-            "src/gearcrack/plotting/fig_crack_path.py",
-        ],
+        code=CRACK_VERIFICATION_CODE,
     output:
         sif="results/verification/fig_sif.png",
         paths="results/verification/fig_crack_path.png",

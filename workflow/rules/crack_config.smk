@@ -1,6 +1,12 @@
 # Configuration of the crack rules (crack.smk, issue 24): the crack verification's cases from
 # config/verification.yaml (validated with the stiffness verification, verification_config.smk).
 CRACK = {name: VERIFICATION[name] for name in ("sif", "crack_path")}
+# The package code the crack verification's jobs run: editing it reruns them.
+CRACK_VERIFICATION_CODE = code_of(
+    SCRIPTS / "crack_verification.py",
+    "gearcrack.plotting.fig_sif",
+    "gearcrack.plotting.fig_crack_path",
+)
 PATH_CASES = {
     **{
         f"mb_{ratio}": (VERIFICATION["crack_path"]["gearbox"], float(ratio), expected)

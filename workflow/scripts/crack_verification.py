@@ -50,7 +50,7 @@ elif task == "crack_path":
     io.write_rows_csv(rows, snakemake.output[0], crack_path.PATH_FIELDS)
     print(f"{params.case}: {rows[0]['outcome']} ({len(rows)} points)", file=sys.stderr)
 elif task == "crack_path_table":
-    rows = [row for path in snakemake.input for row in io.read_rows_csv(path)]
+    rows = [row for path in snakemake.input.paths for row in io.read_rows_csv(path)]
     io.write_rows_csv(rows, snakemake.output[0], crack_path.PATH_FIELDS)
 elif task == "figures":
     from gearcrack.plotting import fig_crack_path, fig_sif

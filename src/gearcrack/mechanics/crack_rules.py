@@ -39,11 +39,15 @@ reference (:mod:`gearcrack.mechanics.cracked_tooth`); each is a ``stiffness`` se
     The strip releases G = K^2 / E per unit growth of its depth, and d grows by
     dd/dq = sin(nu) + cos(nu) dh/dy per unit growth of the crack, so an open crack (K > 0)
     releases K^2 dd/dq / E per unit length.  A crack whose K would be negative is closed: its
-    faces carry the section's normal stress sigma = 6 M / W^2 + N / W, and with frictionless
-    faces only the shear traction sigma sin(nu) cos(nu) on the crack's plane is released, a
-    mode II edge crack of length q in the half-plane (first order for a crack inclined to the
-    stress; free-edge factor 1.1215, Tada, Paris & Irwin), K_II = 1.1215 sigma sin(nu) cos(nu)
-    sqrt(pi q) / L.  So
+    frictionless faces carry the load's component normal to the crack, and only the component
+    along it, T = cos(alpha_1) sin(nu) - sin(alpha_1) cos(nu) per unit mesh force, passes
+    through the ligament b = W - d, which it shears as the neck of a deep crack does: the
+    deep-crack limit of the edge-cracked strip in shear (:data:`gearcrack.mechanics.handbook.
+    DEEP_SHEAR_FACTOR`, our strip FE checks it in ``sif.csv``),
+
+        K_II = 1.464 T / (L sqrt(b)).
+
+    So
 
         Delta C = (2 L / E) [int_open K^2 (dd/dq) dq + int_closed K_II^2 dq].
 
@@ -75,9 +79,6 @@ ENERGY_NODES = 24
 
 #: Bisection steps for the length at which the crack closes (2^-40 of the crack's length).
 BISECTIONS = 40
-
-#: K / (sigma sqrt(pi a)) of a shallow edge crack in a half-plane (Tada, Paris & Irwin).
-EDGE_FACTOR = 1.1215
 
 
 @dataclass(frozen=True)
@@ -181,22 +182,29 @@ def fillet_shear(u, taper, y, lever_a, lever_b, cos1):
     )
 
 
-class _TipSection:
-    """The strip at the crack tip of :func:`crack_compliance`, per crack length q [m].
+class TipStrip:
+    """The strip at the crack tip of the ``compliance`` rule, per crack length q (module docstring).
 
-    ``moment_lever`` = y_x - y_t times cos(alpha_1) is the section's bending moment per unit
-    mesh force, with ``normal`` = -sin(alpha_1) its normal force (compression when
-    alpha_1 > 0); both broadcast against q.
+    For contacts ``alpha1`` (any shape, broadcast against q): the section at the tip's height
+    carries the moment cos(alpha_1) (y_x - y_t) and the normal force -sin(alpha_1) per unit
+    mesh force (compression when alpha_1 > 0), y_x where the line of action crosses the centre
+    line.
     """
 
-    def __init__(self, model, crossing: FloatArray, cos1: FloatArray, sin1: FloatArray):
+    def __init__(self, model, alpha1: FloatArray):
+        alpha1 = np.asarray(alpha1, dtype=float)
+        x_f, y_f, _ = model.pinion.involute(-alpha1)
+        self.crossing = y_f - x_f * np.tan(alpha1)
+        self.cos1, self.normal = np.cos(alpha1), -np.sin(alpha1)
         self.profile = model.pinion
         self.x0, self.y0 = model.crack_start()
-        self.crossing, self.cos1, self.normal = crossing, cos1, -sin1
         self.face_width = model.pair.face_width
 
     def at(self, q: FloatArray, angle: float):
-        """(K of the open strip, K_II of the closed crack, dd/dq) at crack lengths ``q``."""
+        """(K of the open strip, K_II of the closed crack, dd/dq) at crack lengths ``q``.
+
+        Both K per newton of mesh force [Pa m^0.5 / N] (K_II as a magnitude); dd/dq [-].
+        """
         tip_x = self.x0 - q * math.sin(angle)
         tip_y = self.y0 + q * math.cos(angle)
         half = self.profile.half_thickness_at(tip_y)
@@ -210,27 +218,40 @@ class _TipSection:
             bending * handbook.geometry_factor("bending", ratio)
             + tension * handbook.geometry_factor("tension", ratio)
         ) * root
-        surface = bending + tension
-        closed = EDGE_FACTOR * surface * math.sin(angle) * math.cos(angle) * np.sqrt(math.pi * q)
+        # The mesh force's component along the crack: a closed, frictionless crack carries
+        # the rest across its faces, this only through the ligament.
+        sliding = self.cos1 * math.sin(angle) + self.normal * math.cos(angle)
+        ligament = np.maximum(width - depth, 0.0)
+        with np.errstate(divide="ignore"):
+            closed = handbook.DEEP_SHEAR_FACTOR * np.abs(sliding) / np.sqrt(ligament)
         growth = math.sin(angle) + math.cos(angle) * self.profile.half_thickness_slope_at(tip_y)
         return opened / self.face_width, closed / self.face_width, growth
 
+    def release(self, q: FloatArray, angle: float):
+        """(E G per unit crack length, open) at crack lengths ``q``: K^2 dd/dq or K_II^2.
 
-def _closing_length(section: _TipSection, longest: float, angle: float) -> FloatArray:
-    """Crack length q_c in [0, longest] up to which the tip strip's K is positive (open).
+        Comparable with the K_I^2 + K_II^2 of a crack's FE [Pa^2 m / N^2];
+        Delta C = (2 L / E) int release dq.
+        """
+        opened, closed, growth = self.at(q, angle)
+        is_open = opened > 0
+        return np.where(is_open, opened**2 * growth, closed**2), is_open
 
-    K changes sign at most once along a straight crack under one load (the moment at the tip
-    falls as the tip rises), so q_c depends on the load alone and a shorter crack is open up to
-    min(q_c, its length); bisection.
-    """
-    hi = np.full(np.shape(section.crossing), longest)
-    lo = np.zeros_like(hi)
-    open_at_end = section.at(hi, angle)[0] > 0
-    for _ in range(BISECTIONS):
-        mid = (lo + hi) / 2
-        opened = section.at(mid, angle)[0] > 0
-        lo, hi = np.where(opened, mid, lo), np.where(opened, hi, mid)
-    return np.where(open_at_end, longest, (lo + hi) / 2)
+    def closing_length(self, longest: float, angle: float) -> FloatArray:
+        """Crack length q_c in [0, longest] up to which the strip's K is positive (open).
+
+        K changes sign at most once along a straight crack under one load (the moment at the
+        tip falls as the tip rises; a test checks it on the shipped gears), so q_c depends on
+        the load alone and a shorter crack is open up to min(q_c, its length); bisection.
+        """
+        hi = np.full(np.shape(self.crossing), longest)
+        lo = np.zeros_like(hi)
+        open_at_end = self.at(hi, angle)[0] > 0
+        for _ in range(BISECTIONS):
+            mid = (lo + hi) / 2
+            opened = self.at(mid, angle)[0] > 0
+            lo, hi = np.where(opened, mid, lo), np.where(opened, hi, mid)
+        return np.where(open_at_end, longest, (lo + hi) / 2)
 
 
 def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
@@ -239,28 +260,22 @@ def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
     Per crack (C) and contact alpha_1 (A), the module docstring's Delta C: Gauss-Legendre over
     the open part [0, q_c] and the closed part [q_c, q] of each straight crack.
     """
-    profile, pair = model.pinion, model.pair
+    pair = model.pair
     alpha1 = np.asarray(alpha1, dtype=float).ravel()
-    x_f, y_f, _ = profile.involute(-alpha1)
-    crossing = y_f - x_f * np.tan(alpha1)
     angles = {c.angle for c in cracks}
     if len(angles) != 1:
         raise ValueError(f"the cracks of one call share one angle, not {sorted(angles)}")
     (angle,) = angles
     length = np.array([[c.q1 + c.q2] for c in cracks])  # (C, 1)
-    section = _TipSection(model, crossing, np.cos(alpha1), np.sin(alpha1))
-    q_c = np.minimum(_closing_length(section, float(length.max()), angle), length)[..., None]
-    nodes, weights = np.polynomial.legendre.leggauss(ENERGY_NODES)
-    section = _TipSection(
-        model, crossing[None, :, None], np.cos(alpha1)[:, None], np.sin(alpha1)[:, None]
-    )
+    closing = TipStrip(model, alpha1).closing_length(float(length.max()), angle)
+    q_c = np.minimum(closing, length)[..., None]  # (C, A, 1)
     ends = length[..., None]
-    q_open = q_c * (nodes + 1) / 2
-    opened, _, growth = section.at(q_open, angle)
-    q_closed = q_c + (ends - q_c) * (nodes + 1) / 2
-    _, closed, _ = section.at(q_closed, angle)
+    nodes, weights = np.polynomial.legendre.leggauss(ENERGY_NODES)
+    strip = TipStrip(model, alpha1[:, None])
+    opened, _ = strip.release(q_c * (nodes + 1) / 2, angle)
+    closed, _ = strip.release(q_c + (ends - q_c) * (nodes + 1) / 2, angle)
     energy = (
-        np.sum(weights * opened**2 * growth, axis=-1) * q_c[..., 0] / 2
-        + np.sum(weights * closed**2, axis=-1) * (ends - q_c)[..., 0] / 2
+        np.sum(weights * opened, axis=-1) * q_c[..., 0] / 2
+        + np.sum(weights * closed, axis=-1) * (ends - q_c)[..., 0] / 2
     )
     return 2 * pair.face_width / pair.youngs_modulus * energy

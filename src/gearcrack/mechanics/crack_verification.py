@@ -2,10 +2,13 @@
 
 ``sif.csv``: our FE (:mod:`gearcrack.mechanics.fracture`) against the handbook's edge-cracked
 strip (:mod:`gearcrack.mechanics.handbook`) in bending and tension: K_I, and the compliance the
-slit adds (cracked minus uncracked) against the energy-release integral of the handbook's K.
-``sif_convergence.csv``: K_I on successively finer meshes.  ``sif_tooth.csv``: the cracked
-pinion tooth's compliance increase against the energy-release integral of its own FE K_I and
-K_II along the crack (the same identity on the gear).  ``crack_path.csv``: the paths grown by
+slit adds (cracked minus uncracked) against the energy-release integral of the handbook's K;
+in shear, a deep crack's K_II sqrt(b) / Q against the handbook's deep-crack limit.
+``sif_convergence.csv``: K_I (K_II in shear) on successively finer meshes.  ``sif_tooth.csv``:
+the cracked pinion tooth's compliance increase against the energy-release integral of its own
+FE K_I and K_II along the crack (the same identity on the gear), and beside the FE's
+K_I^2 + K_II^2 the ``compliance`` rule's release rate at the same crack and load
+(:class:`gearcrack.mechanics.crack_rules.TipStrip`).  ``crack_path.csv``: the paths grown by
 :mod:`gearcrack.mechanics.crack_path` for the backup ratios of Lewicki & Ballarini (1997) and
 for a solid pinion beside its configured straight crack.
 """
@@ -18,16 +21,22 @@ from typing import Any
 import numpy as np
 
 from gearcrack.mechanics import crack_path, cracked_tooth, fracture, handbook
+from gearcrack.mechanics.crack_rules import TipStrip
 from gearcrack.mechanics.fillet_stiffness import FilletModel
 from gearcrack.mechanics.verification import contact_alpha1, crack_at
 
 SIF_FIELDS = ("case", "a_over_w", "fe", "handbook", "relative_error", "unit")
+
+#: The strip case in in-plane shear (:func:`gearcrack.mechanics.fracture.strip_response`).
+SHEAR = "shear"
+#: sif.csv's name of the shear rows: K_II sqrt(b) / Q against the handbook's deep-crack limit.
+DEEP_SHEAR_CASE = "shear K_II sqrt(b)/Q"
 CONVERGENCE_FIELDS = (
     "case",
     "a_over_w",
     "element_size",
     "nodes",
-    "k_i",
+    "k",
     "change_from_coarser",
     "unit",
 )
@@ -39,8 +48,13 @@ TOOTH_FIELDS = (
     "fe_compliance_change",
     "energy_compliance_change",
     "relative_error",
+    "fe_release",
+    "rule_release",
+    "fe_open",
+    "rule_open",
     "unit_k",
     "unit_compliance",
+    "unit_release",
 )
 
 
@@ -54,14 +68,20 @@ def strip_results(settings: dict[str, Any]) -> dict[tuple[str, float, float], fr
     """FE of the strip for every case, a/W (0: uncracked) and element size of ``settings``."""
     material = _material(settings)
     width, half = settings["width_m"], settings["half_length_m"]
+    cases = [(case, ratio) for case in handbook.CASES for ratio in (0.0, *settings["a_over_w"])]
+    cases += [(SHEAR, ratio) for ratio in settings["shear_a_over_w"]]
     return {
         (case, ratio, size): fracture.strip_response(
             case, ratio, width, half, size * width, material
         )
-        for case in handbook.CASES
-        for ratio in (0.0, *settings["a_over_w"])
+        for case, ratio in cases
         for size in settings["element_sizes_of_width"]
     }
+
+
+def _deep_shear(result: fracture.StripResult, ratio: float, width: float) -> float:
+    """K_II sqrt(b) / Q of the strip in shear (Q = 1 N/m), b = W - a the ligament [-]."""
+    return result.k_ii * math.sqrt((1 - ratio) * width)
 
 
 def sif_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
@@ -101,31 +121,44 @@ def sif_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
                         "unit": unit,
                     }
                 )
+    for ratio in settings["shear_a_over_w"]:
+        ours = _deep_shear(results[SHEAR, ratio, finest], ratio, width)
+        rows.append(
+            {
+                "case": DEEP_SHEAR_CASE,
+                "a_over_w": ratio,
+                "fe": ours,
+                "handbook": handbook.DEEP_SHEAR_FACTOR,
+                "relative_error": ours / handbook.DEEP_SHEAR_FACTOR - 1,
+                "unit": "-",
+            }
+        )
     return rows
 
 
 def sif_convergence_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
-    """Rows of sif_convergence.csv: K_I of each case and a/W on each element size."""
+    """Rows of sif_convergence.csv: K_I of each case and a/W (K_II in shear) on each size."""
     width = settings["width_m"]
+    cases = [(case, ratio) for case in handbook.CASES for ratio in settings["a_over_w"]]
+    cases += [(SHEAR, ratio) for ratio in settings["shear_a_over_w"]]
     rows = []
-    for case in handbook.CASES:
-        for ratio in settings["a_over_w"]:
-            previous = None
-            for size in settings["element_sizes_of_width"]:
-                fe = results[case, ratio, size]
-                change = None if previous is None else fe.k_i / previous - 1
-                rows.append(
-                    {
-                        "case": case,
-                        "a_over_w": ratio,
-                        "element_size": size * width,
-                        "nodes": fe.nodes,
-                        "k_i": fe.k_i,
-                        "change_from_coarser": change,
-                        "unit": "Pa m0.5",
-                    }
-                )
-                previous = fe.k_i
+    for case, ratio in cases:
+        previous = None
+        for size in settings["element_sizes_of_width"]:
+            fe = results[case, ratio, size]
+            k = fe.k_ii if case == SHEAR else fe.k_i
+            rows.append(
+                {
+                    "case": case,
+                    "a_over_w": ratio,
+                    "element_size": size * width,
+                    "nodes": fe.nodes,
+                    "k": k,
+                    "change_from_coarser": None if previous is None else k / previous - 1,
+                    "unit": "Pa m0.5",
+                }
+            )
+            previous = k
     return rows
 
 
@@ -134,6 +167,9 @@ def tooth_energy_rows(model: FilletModel, settings: dict[str, Any]) -> list[dict
 
     The straight crack of the stiffness verification at ``settings["levels_percent"]``; the K of
     the levels are integrated by the trapezoid rule from the healthy tooth (K^2 ~ a near a = 0).
+    ``fe_release`` is K_I^2 + K_II^2, ``rule_release`` the ``compliance`` rule's
+    :meth:`~gearcrack.mechanics.crack_rules.TipStrip.release` (both per newton squared), and
+    ``fe_open`` / ``rule_open`` whether each has the crack open at its tip (K_I > 0).
     """
     pair = model.pair
     angle = math.radians(settings["crack_angle_deg"])
@@ -161,6 +197,7 @@ def tooth_energy_rows(model: FilletModel, settings: dict[str, Any]) -> list[dict
         ]
     )[1:]
     energy = 2 * pair.face_width / pair.youngs_modulus * integral
+    rule_release, rule_open = TipStrip(model, alpha1[None, :]).release(lengths[:, None], angle)
     rows = []
     for j, percent in enumerate(levels):
         for p, position in enumerate(positions):
@@ -173,8 +210,13 @@ def tooth_energy_rows(model: FilletModel, settings: dict[str, Any]) -> list[dict
                     "fe_compliance_change": float(change[j][p]),
                     "energy_compliance_change": float(energy[j, p]),
                     "relative_error": float(energy[j, p] / change[j][p] - 1),
+                    "fe_release": float(k2[j + 1, p]),
+                    "rule_release": float(rule_release[j, p]),
+                    "fe_open": int(k_i[j][p] > 0),
+                    "rule_open": int(rule_open[j, p]),
                     "unit_k": "Pa m0.5 N-1",
                     "unit_compliance": "m N-1",
+                    "unit_release": "Pa2 m N-2",
                 }
             )
     return rows

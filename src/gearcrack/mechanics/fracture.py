@@ -211,9 +211,11 @@ def strip_response(
     """FE of the strip [0, W] x [-H, H] with an edge crack from (0, 0) along x, ends loaded.
 
     Unit load per unit thickness: ``"tension"`` a uniform end traction of resultant P = 1 N/m,
-    ``"bending"`` the linear traction of moment M = 1 N m/m opening the crack.  The compliance
-    is the work-conjugate end displacement (or rotation) per unit load.  ``a_over_w`` 0 gives
-    the uncracked strip.
+    ``"bending"`` the linear traction of moment M = 1 N m/m opening the crack, ``"shear"`` the
+    beam's parabolic shear traction of resultant Q = 1 N/m along x at y = H and against it at
+    y = -H, with the end moments Q H that leave the crack's section (y = 0) without moment.
+    The compliance is the work-conjugate end displacement (or rotation) per unit load.
+    ``a_over_w`` 0 gives the uncracked strip.
     """
     from skfem import FacetBasis, LinearForm, asm  # noqa: PLC0415
 
@@ -236,6 +238,10 @@ def strip_response(
     def traction(v, w):
         x, y = w.x
         sign = np.sign(y)
+        if case == "shear":
+            shear = 6 * x * (width - x) / width**3
+            balancing = handbook.nominal_stress("bending", half_length, width)
+            return sign * shear * v[0] - balancing * (1 - 2 * x / width) * v[1]
         if case == "tension":
             stress = handbook.nominal_stress(case, 1.0, width) + 0 * x
         else:

@@ -17,6 +17,17 @@ F = (1.99 - 2.47 beta + 12.97 beta^2 - 23.17 beta^3 + 24.80 beta^4) / sqrt(pi): 
 up to 2.3 % (at a/W = 0.3), which bounds how closely any model can be said to match "the
 handbook" in bending.
 
+In in-plane shear (a shear force Q per unit thickness across the cracked section, no moment
+there) the handbook gives K_II = (Q / W) sqrt(pi a) F_II(a/W) with
+
+    F_II = (1.122 - 0.561 beta + 0.085 beta^2 + 0.180 beta^3) / sqrt(1 - beta),
+
+whose deep-crack limit, with b = W - a the ligament, is K_II -> C_inf Q / sqrt(b),
+C_inf = sqrt(pi) (1.122 - 0.561 + 0.085 + 0.180) = 1.464: the ligament carries the shear
+force as a neck, whatever the crack's depth.  Our strip FE (:func:`gearcrack.mechanics.fracture.
+strip_response`, ``"shear"``) gives K_II sqrt(b) / Q = 1.463, 1.461, 1.460 at a/W = 0.9, 0.95,
+0.98 (``sif.csv``); the shallower values depend on how the shear enters the strip.
+
 The crack adds to the strip's compliance what its energy-release rate G = K^2 / E' releases as it
 grows (Irwin; Tada et al. part 2): per unit thickness,
 
@@ -51,6 +62,20 @@ def geometry_factor(case: str, a_over_w: FloatArray) -> FloatArray:
     if case == "tension":
         return root * (0.752 + 2.02 * beta + 0.37 * (1 - np.sin(t)) ** 3)
     raise ValueError(f"case must be one of {CASES}, not {case!r}")
+
+
+def _shear_polynomial(beta: FloatArray) -> FloatArray:
+    return 1.122 - 0.561 * beta + 0.085 * beta**2 + 0.180 * beta**3
+
+
+def shear_geometry_factor(a_over_w: FloatArray) -> FloatArray:
+    """F_II(a/W) of the edge-cracked strip in in-plane shear (module docstring)."""
+    beta = np.asarray(a_over_w, dtype=float)
+    return _shear_polynomial(beta) / np.sqrt(1 - beta)
+
+
+#: K_II sqrt(b) / Q of the edge-cracked strip in shear as its ligament b vanishes (a/W -> 1).
+DEEP_SHEAR_FACTOR = math.sqrt(math.pi) * float(_shear_polynomial(np.float64(1.0)))
 
 
 def brown_srawley_bending(a_over_w: FloatArray) -> FloatArray:

@@ -12,9 +12,10 @@ from gearcrack.mechanics import handbook
 def make_figure(sif: Sequence[Mapping[str, str]], tooth: Sequence[Mapping[str, str]]) -> Figure:
     """F(a/W) of the edge-cracked strip (FE points, handbook lines); the tooth's energy check.
 
-    ``sif`` and ``tooth`` are the rows of ``sif.csv`` and ``sif_tooth.csv`` (strings).
+    ``sif`` and ``tooth`` are the rows of ``sif.csv`` and ``sif_tooth.csv`` (strings).  The
+    fourth panel sets the ``compliance`` rule's release rate beside the FE's K_I^2 + K_II^2.
     """
-    fig, (left, middle, right) = plt.subplots(1, 3, figsize=(15, 4.6), layout="constrained")
+    fig, (left, middle, right, rule) = plt.subplots(1, 4, figsize=(20, 4.8), layout="constrained")
     for i, case in enumerate(handbook.CASES):
         _strip_panels(left, middle, sif, case, f"C{i}")
     left.set(
@@ -32,7 +33,8 @@ def make_figure(sif: Sequence[Mapping[str, str]], tooth: Sequence[Mapping[str, s
     )
     middle.legend(fontsize=8)
     _tooth_panel(right, tooth)
-    for ax in (left, middle, right):
+    _rule_panel(rule, tooth)
+    for ax in (left, middle, right, rule):
         ax.grid(True, alpha=0.3)
     return fig
 
@@ -77,27 +79,50 @@ def _strip_panels(left, middle, sif, case: str, colour: str) -> None:
 
 def _tooth_panel(ax, tooth) -> None:
     """The tooth's compliance increase (FE points) and the energy-release integral (lines)."""
-    positions = sorted({float(r["contact_position"]) for r in tooth})
-    for i, position in enumerate(positions):
-        rows = [r for r in tooth if float(r["contact_position"]) == position]
+    for i, (position, rows) in enumerate(_by_position(tooth)):
         level = [float(r["crack_level"]) for r in rows]
         ax.plot(
             level,
             [1e9 * float(r["fe_compliance_change"]) for r in rows],
             "o",
             color=f"C{i}",
-            label=f"FE, cracked - healthy, position {position:g}",
+            label=f"position {position:g}",
         )
         ax.plot(
-            level,
-            [1e9 * float(r["energy_compliance_change"]) for r in rows],
-            "-",
-            color=f"C{i}",
-            label="(2 L / E) int (K_I^2 + K_II^2) da",
+            level, [1e9 * float(r["energy_compliance_change"]) for r in rows], "-", color=f"C{i}"
         )
+    ax.plot([], [], "ko", label="FE: cracked - healthy")
+    ax.plot([], [], "k-", label="(2 L / E) int (K_I^2 + K_II^2) da")
     ax.set(
         xlabel="crack level [%]",
         ylabel="compliance added by the crack [nm/N]",
         title="cracked pinion tooth: the energy-release identity",
     )
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, ncol=2)
+
+
+def _rule_panel(ax, tooth) -> None:
+    """The compliance rule's release rate over the FE's; filled where the FE's crack is open."""
+    for i, (position, rows) in enumerate(_by_position(tooth)):
+        level = np.array([float(r["crack_level"]) for r in rows])
+        ratio = np.array([float(r["rule_release"]) / float(r["fe_release"]) for r in rows])
+        fe_open = np.array([r["fe_open"] == "1" for r in rows])
+        ax.semilogy(level, ratio, "-", color=f"C{i}", lw=1, label=f"position {position:g}")
+        ax.semilogy(level[fe_open], ratio[fe_open], "o", color=f"C{i}", ms=4)
+        ax.semilogy(level[~fe_open], ratio[~fe_open], "o", mfc="none", color=f"C{i}", ms=4)
+    ax.plot([], [], "ko", ms=4, label="FE crack open at its tip")
+    ax.plot([], [], "ko", mfc="none", ms=4, label="FE crack closed (K_I = 0)")
+    ax.axhline(1, color="0.4", lw=0.8)
+    ax.set(
+        xlabel="crack level [%]",
+        ylabel="rule's release / FE's K_I^2 + K_II^2 [-]",
+        title="compliance rule against the FE, per unit crack length",
+        ylim=(1e-3, 10),
+    )
+    ax.legend(fontsize=7, ncol=2, loc="lower left")
+
+
+def _by_position(tooth):
+    """(position, rows) of ``sif_tooth.csv``, positions ascending."""
+    positions = sorted({float(r["contact_position"]) for r in tooth})
+    return [(p, [r for r in tooth if float(r["contact_position"]) == p]) for p in positions]

@@ -51,7 +51,7 @@ properties:
     description: the edge-cracked strip against the handbook, and the tooth's energy check
     type: object
     additionalProperties: false
-    required: [width_m, half_length_m, a_over_w, element_sizes_of_width, tooth]
+    required: [width_m, half_length_m, a_over_w, shear_a_over_w, element_sizes_of_width, tooth]
     properties:
       width_m: {type: number, exclusiveMinimum: 0}
       half_length_m: {type: number, exclusiveMinimum: 0}
@@ -62,6 +62,13 @@ properties:
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, maximum: 0.8}
+      shear_a_over_w:
+        description: >-
+          deep cracks at which the strip in shear is set against the handbook's deep-crack
+          limit K_II sqrt(b) / Q (the crack rule's closed-crack factor)
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 0.85, exclusiveMaximum: 1}
       element_sizes_of_width:
         description: element sizes along the crack in units of W, coarse to fine (the last is the table's)
         type: array
