@@ -233,11 +233,15 @@ def test_example_gearbox_end_to_end(workdir):
     assert signals["y1_acceleration"].attrs["units"] == "m s-2"
     assert signals.sizes["time"] == 2400  # 0.12 s at 20 kHz: three revolutions
     indicators = xr.load_dataset(base / "indicators.nc", engine="netcdf4")
-    kurtosis = indicators["indicator_value"].sel(signal="original", indicator="kurtosis")
-    # The deepest crack stands out (15.2 against 9.3 healthy; 22.7 with Tian's section rule,
-    # which severs a deep crack's tooth: the default compliance rule does not, modelling note 32).
-    assert float(kurtosis[-1]) > 1.5 * float(kurtosis[0])
-    assert bool((kurtosis.diff("crack_level")[-5:] > 0).all())  # and grows with the crack
+    original = indicators["indicator_value"].sel(signal="original")
+    # The deepest crack stands out in the eighth moment (813 against 230 healthy), and the
+    # kurtosis grows with the crack, if only a little in the original signal (9.41 against 9.28:
+    # the compliance rule's deep crack is as stiff as the FE's; the rule's first version, 45-85 %
+    # too soft there, gave 15.2; modelling note 32).
+    m8a = original.sel(indicator="m8a")
+    assert float(m8a[-1]) > 2 * float(m8a[0])
+    for name in ("m8a", "kurtosis"):
+        assert bool((original.sel(indicator=name).diff("crack_level")[-5:] > 0).all()), name
 
 
 def _result_files(workdir: Path) -> list[Path]:
