@@ -272,10 +272,10 @@ def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
     ends = length[..., None]
     nodes, weights = np.polynomial.legendre.leggauss(ENERGY_NODES)
     strip = TipStrip(model, alpha1[:, None])
-    opened, _ = strip.release(q_c * (nodes + 1) / 2, angle)
-    closed, _ = strip.release(q_c + (ends - q_c) * (nodes + 1) / 2, angle)
+    opened, _, growth = strip.at(q_c * (nodes + 1) / 2, angle)
+    _, closed, _ = strip.at(q_c + (ends - q_c) * (nodes + 1) / 2, angle)
     energy = (
-        np.sum(weights * opened, axis=-1) * q_c[..., 0] / 2
-        + np.sum(weights * closed, axis=-1) * (ends - q_c)[..., 0] / 2
+        np.sum(weights * opened**2 * growth, axis=-1) * q_c[..., 0] / 2
+        + np.sum(weights * closed**2, axis=-1) * (ends - q_c)[..., 0] / 2
     )
     return 2 * pair.face_width / pair.youngs_modulus * energy
