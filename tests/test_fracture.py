@@ -178,7 +178,7 @@ def test_deep_crack_in_shear_reaches_the_handbooks_limit():
 
     The limit is what the ``compliance`` crack rule takes for a closed crack's ligament.
     """
-    result = fracture.strip_response("shear", 0.9, WIDTH, HALF, 0.025 * WIDTH, MATERIAL)
+    result = fracture.strip_response(handbook.SHEAR_CASE, 0.9, WIDTH, HALF, 0.025 * WIDTH, MATERIAL)
     ligament = 0.1 * WIDTH
     assert result.k_ii * math.sqrt(ligament) == pytest.approx(handbook.DEEP_SHEAR_FACTOR, rel=0.01)
     assert abs(result.k_i) < 1e-3 * abs(result.k_ii)

@@ -27,8 +27,6 @@ from gearcrack.mechanics.verification import contact_alpha1, crack_at
 
 SIF_FIELDS = ("case", "a_over_w", "fe", "handbook", "relative_error", "unit")
 
-#: The strip case in in-plane shear (:func:`gearcrack.mechanics.fracture.strip_response`).
-SHEAR = "shear"
 #: sif.csv's name of the shear rows: K_II sqrt(b) / Q against the handbook's deep-crack limit.
 DEEP_SHEAR_CASE = "shear K_II sqrt(b)/Q"
 CONVERGENCE_FIELDS = (
@@ -68,8 +66,7 @@ def strip_results(settings: dict[str, Any]) -> dict[tuple[str, float, float], fr
     """FE of the strip for every case, a/W (0: uncracked) and element size of ``settings``."""
     material = _material(settings)
     width, half = settings["width_m"], settings["half_length_m"]
-    cases = [(case, ratio) for case in handbook.CASES for ratio in (0.0, *settings["a_over_w"])]
-    cases += [(SHEAR, ratio) for ratio in settings["shear_a_over_w"]]
+    cases = [(case, 0.0) for case in handbook.CASES] + _cracked_cases(settings)
     return {
         (case, ratio, size): fracture.strip_response(
             case, ratio, width, half, size * width, material
@@ -77,6 +74,12 @@ def strip_results(settings: dict[str, Any]) -> dict[tuple[str, float, float], fr
         for case, ratio in cases
         for size in settings["element_sizes_of_width"]
     }
+
+
+def _cracked_cases(settings: dict[str, Any]) -> list[tuple[str, float]]:
+    """(case, a/W) of every cracked strip: bending and tension at ``a_over_w``, shear deep."""
+    cases = [(case, ratio) for case in handbook.CASES for ratio in settings["a_over_w"]]
+    return cases + [(handbook.SHEAR_CASE, ratio) for ratio in settings["shear_a_over_w"]]
 
 
 def _deep_shear(result: fracture.StripResult, ratio: float, width: float) -> float:
@@ -122,7 +125,7 @@ def sif_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
                     }
                 )
     for ratio in settings["shear_a_over_w"]:
-        ours = _deep_shear(results[SHEAR, ratio, finest], ratio, width)
+        ours = _deep_shear(results[handbook.SHEAR_CASE, ratio, finest], ratio, width)
         rows.append(
             {
                 "case": DEEP_SHEAR_CASE,
@@ -139,14 +142,12 @@ def sif_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
 def sif_convergence_rows(settings: dict[str, Any], results) -> list[dict[str, Any]]:
     """Rows of sif_convergence.csv: K_I of each case and a/W (K_II in shear) on each size."""
     width = settings["width_m"]
-    cases = [(case, ratio) for case in handbook.CASES for ratio in settings["a_over_w"]]
-    cases += [(SHEAR, ratio) for ratio in settings["shear_a_over_w"]]
     rows = []
-    for case, ratio in cases:
+    for case, ratio in _cracked_cases(settings):
         previous = None
         for size in settings["element_sizes_of_width"]:
             fe = results[case, ratio, size]
-            k = fe.k_ii if case == SHEAR else fe.k_i
+            k = fe.k_ii if case == handbook.SHEAR_CASE else fe.k_i
             rows.append(
                 {
                     "case": case,

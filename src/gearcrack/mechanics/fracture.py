@@ -238,7 +238,7 @@ def strip_response(
     def traction(v, w):
         x, y = w.x
         sign = np.sign(y)
-        if case == "shear":
+        if case == handbook.SHEAR_CASE:
             shear = 6 * x * (width - x) / width**3
             balancing = handbook.nominal_stress("bending", half_length, width)
             return sign * shear * v[0] - balancing * (1 - 2 * x / width) * v[1]

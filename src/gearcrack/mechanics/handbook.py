@@ -49,6 +49,9 @@ FloatArray = NDArray[np.float64]
 
 CASES = ("bending", "tension")
 
+#: The in-plane shear case (its K is K_II; module docstring).
+SHEAR_CASE = "shear"
+
 
 def geometry_factor(case: str, a_over_w: FloatArray) -> FloatArray:
     """F(a/W) of the edge-cracked strip in pure ``"bending"`` or ``"tension"``."""
