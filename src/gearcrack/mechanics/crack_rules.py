@@ -205,19 +205,7 @@ class TipStrip:
 
         Both K per newton of mesh force [Pa m^0.5 / N] (K_II as a magnitude); dd/dq [-].
         """
-        tip_x = self.x0 - q * math.sin(angle)
-        tip_y = self.y0 + q * math.cos(angle)
-        half = self.profile.half_thickness_at(tip_y)
-        width, depth = 2 * half, half - tip_x
-        moment = self.cos1 * (self.crossing - tip_y)
-        bending = 6 * moment / width**2
-        tension = self.normal / width
-        ratio = depth / width
-        root = np.sqrt(math.pi * np.maximum(depth, 0.0))
-        opened = (
-            bending * handbook.geometry_factor("bending", ratio)
-            + tension * handbook.geometry_factor("tension", ratio)
-        ) * root
+        opened, tip_y, width, depth = self._opening(q, angle)
         # The mesh force's component along the crack: a closed, frictionless crack carries
         # the rest across its faces, this only through the ligament.
         sliding = self.cos1 * math.sin(angle) + self.normal * math.cos(angle)
@@ -225,7 +213,21 @@ class TipStrip:
         with np.errstate(divide="ignore"):
             closed = handbook.DEEP_SHEAR_FACTOR * np.abs(sliding) / np.sqrt(ligament)
         growth = math.sin(angle) + math.cos(angle) * self.profile.half_thickness_slope_at(tip_y)
-        return opened / self.face_width, closed / self.face_width, growth
+        return opened, closed / self.face_width, growth
+
+    def _opening(self, q: FloatArray, angle: float):
+        """(K of the open strip [Pa m^0.5 / N], the tip's y, the strip's W and d) at ``q``."""
+        tip_x = self.x0 - q * math.sin(angle)
+        tip_y = self.y0 + q * math.cos(angle)
+        half = self.profile.half_thickness_at(tip_y)
+        width, depth = 2 * half, half - tip_x
+        moment = self.cos1 * (self.crossing - tip_y)
+        ratio = depth / width
+        opened = (
+            6 * moment / width**2 * handbook.geometry_factor("bending", ratio)
+            + self.normal / width * handbook.geometry_factor("tension", ratio)
+        ) * np.sqrt(math.pi * np.maximum(depth, 0.0))
+        return opened / self.face_width, tip_y, width, depth
 
     def release(self, q: FloatArray, angle: float):
         """(E G per unit crack length, open) at crack lengths ``q``: K^2 dd/dq or K_II^2.
@@ -246,10 +248,10 @@ class TipStrip:
         """
         hi = np.full(np.shape(self.crossing), longest)
         lo = np.zeros_like(hi)
-        open_at_end = self.at(hi, angle)[0] > 0
+        open_at_end = self._opening(hi, angle)[0] > 0
         for _ in range(BISECTIONS):
             mid = (lo + hi) / 2
-            opened = self.at(mid, angle)[0] > 0
+            opened = self._opening(mid, angle)[0] > 0
             lo, hi = np.where(opened, mid, lo), np.where(opened, hi, mid)
         return np.where(open_at_end, longest, (lo + hi) / 2)
 
