@@ -346,7 +346,7 @@ def test_stiffness_verification(workdir):
     fe = rows("stiffness_fe.csv")
     assert list(fe[0]) == [
         "gear", "crack_level", "contact_position", "fe", "fe_crossing", "thesis",
-        "fillet_foundation", "fillet_foundation_tian", "unit",
+        "fillet_foundation", "fillet_foundation_fe_energy", "fillet_foundation_tian", "unit",
     ]  # fmt: skip
     assert {r["gear"] for r in fe} == {"thesis", "example_metric"}
     levels = {float(r["crack_level"]) for r in fe}
@@ -361,6 +361,12 @@ def test_stiffness_verification(workdir):
     # Measured: within 2.8 % with the default rules (issue 24's 5 % target), 6-12 % with the
     # thesis's; the thesis's cantilever on a rigid body is 2-95 x too stiff.
     assert max(error) < 0.05 and max(before) > 0.05 and min(thesis_error) > 1
+    # Issue 24's cracked targets (10 % up to 50 % crack, 20 % up to the largest level) by the
+    # fe_energy rule, on both pinions at every position; measured within 2.5 %.
+    for row in fe:
+        level = float(row["crack_level"])
+        error = abs(float(row["fillet_foundation_fe_energy"]) / float(row["fe"]) - 1)
+        assert error < (0.05 if level == 0 else 0.10 if level <= 50 else 0.20), row
     convergence = rows("stiffness_fe_convergence.csv")
     finest = min(float(r["element_size"]) for r in convergence)
     last = [abs(float(r["change_from_coarser"])) for r in convergence

@@ -8,6 +8,7 @@ import time
 
 from gearcrack import io
 from gearcrack.level_dim import level_dim
+from gearcrack.mechanics import cracked_tooth
 from gearcrack.study import pipeline
 from gearcrack.study.settings import StageSettings
 
@@ -17,7 +18,11 @@ params = snakemake.params
 settings = StageSettings.from_json(params.study, params.settings)
 log.info("study %s", params.study)
 dataset = pipeline.stiffness_stage(
-    settings.gearbox, settings.crack, settings.stiffness, settings.fault
+    settings.gearbox,
+    settings.crack,
+    settings.stiffness,
+    settings.fault,
+    energy_source=cracked_tooth.energy_source,  # the fe_energy rule's FE table
 )
 dataset.attrs.update(settings.provenance())
 io.write_netcdf(dataset, snakemake.output[0])

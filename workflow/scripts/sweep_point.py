@@ -12,6 +12,7 @@ import time
 from gearcrack import io
 from gearcrack.dynamics.model import UnstableError
 from gearcrack.level_dim import level_id
+from gearcrack.mechanics import cracked_tooth
 from gearcrack.signals import detection_table
 from gearcrack.study import pipeline, sweep_summary
 from gearcrack.study.settings import StageSettings
@@ -26,7 +27,13 @@ gearbox = settings.gearbox
 provenance = settings.provenance()
 log.info("%s: all stages of the point in one process", params.study)
 
-stiffness = pipeline.stiffness_stage(gearbox, settings.crack, settings.stiffness, settings.fault)
+stiffness = pipeline.stiffness_stage(
+    gearbox,
+    settings.crack,
+    settings.stiffness,
+    settings.fault,
+    energy_source=cracked_tooth.energy_source,  # the fe_energy rule's FE table
+)
 modes = pipeline.modes_stage(gearbox, settings.dynamics, stiffness)
 try:
     chunk = pipeline.simulate_stage(

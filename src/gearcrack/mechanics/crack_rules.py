@@ -54,6 +54,10 @@ reference (:mod:`gearcrack.mechanics.cracked_tooth`); each is a ``stiffness`` se
     The loads sit in the section's moment, so a contact near or below the tip's height closes
     the crack there, as the finite-element crack faces do (:mod:`gearcrack.mechanics.
     cracked_tooth`).  Modelling note 32 sets it beside our FE.
+    ``fe_energy``: the same Delta C with K_I and K_II from our finite elements of the tooth
+    itself instead of the strip (:mod:`gearcrack.mechanics.crack_energy`; an FE table per
+    model, about 30 s, needing the verification extra): where the contact lies near or below a
+    deep crack's tip, which no section at the tip represents, the strip's K falls short.
 """
 
 from __future__ import annotations
@@ -66,11 +70,13 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from gearcrack.mechanics import handbook
+from gearcrack.mechanics import crack_energy, handbook
 
 FloatArray = NDArray[np.float64]
 
-SECTION_RULES = ("tian", "compliance")
+SECTION_RULES = ("tian", "compliance", "fe_energy")
+#: The section rules that keep the sections whole and add the crack's own compliance.
+ENERGY_RULES = ("compliance", "fe_energy")
 READING_POINTS = ("contact", "centre_line")
 SHEAR_MODELS = ("uniform", "tapered")
 
@@ -85,7 +91,7 @@ BISECTIONS = 40
 class CrackRules:
     """The three rules of the module docstring (the study's ``stiffness`` settings)."""
 
-    section_rule: Literal["tian", "compliance"]
+    section_rule: Literal["tian", "compliance", "fe_energy"]
     reading_point: Literal["contact", "centre_line"]
     shear: Literal["uniform", "tapered"]
 
@@ -257,10 +263,12 @@ class TipStrip:
 
 
 def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
-    """The ``compliance`` rule's crack compliance per unit mesh force, shape (C, A) [m/N].
+    """The crack compliance per unit mesh force of an energy rule, shape (C, A) [m/N].
 
-    Per crack (C) and contact alpha_1 (A), the module docstring's Delta C: Gauss-Legendre over
-    the open part [0, q_c] and the closed part [q_c, q] of each straight crack.
+    Per crack (C) and contact alpha_1 (A), the module docstring's Delta C.  ``compliance``:
+    Gauss-Legendre over the open part [0, q_c] and the closed part [q_c, q] of each straight
+    crack; ``fe_energy``: the same integral of the FE's K (:mod:`gearcrack.mechanics.
+    crack_energy`).
     """
     pair = model.pair
     alpha1 = np.asarray(alpha1, dtype=float).ravel()
@@ -269,6 +277,11 @@ def crack_compliance(model, alpha1: FloatArray, cracks) -> FloatArray:
         raise ValueError(f"the cracks of one call share one angle, not {sorted(angles)}")
     (angle,) = angles
     length = np.array([[c.q1 + c.q2] for c in cracks])  # (C, 1)
+    if model.rules.section_rule == "fe_energy":
+        if not np.any(length > 0):  # healthy: no FE table needed
+            return np.zeros((len(cracks), len(alpha1)))
+        table = crack_energy.table_of(model, angle)
+        return crack_energy.crack_compliance(model, table, alpha1, length[:, 0])
     closing = TipStrip(model, alpha1).closing_length(float(length.max()), angle)
     q_c = np.minimum(closing, length)[..., None]  # (C, A, 1)
     ends = length[..., None]

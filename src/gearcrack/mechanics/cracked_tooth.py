@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from gearcrack.mechanics import crack_fe, fe
+from gearcrack.mechanics import crack_energy, crack_fe, fe
 from gearcrack.mechanics.fillet_stiffness import FilletModel
 from gearcrack.mechanics.fracture import Material, interaction_sifs
 
@@ -341,3 +341,31 @@ def sif_table(
         for p in range(len(alpha1)):
             k_i[j, p], k_ii[j, p] = pinion.sifs(pinion.solve(p), radius)
     return k_i / model.pair.face_width, k_ii / model.pair.face_width
+
+
+def energy_table(model: FilletModel, angle: float) -> crack_energy.EnergyTable:
+    """The ``fe_energy`` rule's table of ``model`` (:mod:`gearcrack.mechanics.crack_energy`).
+
+    :func:`sif_table` at the table's crack lengths and contact positions: the solid body,
+    plane stress, elements of ``crack_energy.ELEMENT_SIZE_MODULES`` modules.
+    """
+    pair = model.pair
+    lengths = crack_energy.table_lengths(model, angle)
+    positions = np.linspace(0, 1, crack_energy.TABLE_POSITIONS)
+    alpha1 = pair.alpha1_start + positions * (pair.alpha1_end - pair.alpha1_start)
+    spacing = crack_energy.ELEMENT_SIZE_MODULES * pair.module
+    k_i, k_ii = sif_table(
+        model, lengths, alpha1, angle, spacing=spacing, plane="stress", backup_ratio=None
+    )
+    weighted = (k_i**2 + k_ii**2) * crack_energy.ligament(model, lengths, angle)[:, None]
+    return crack_energy.EnergyTable(
+        angle,
+        np.concatenate([[0.0], lengths]),
+        alpha1,
+        np.vstack([np.zeros(len(alpha1)), weighted]),
+    )
+
+
+def energy_source() -> crack_energy.EnergySource:
+    """A new source of :func:`energy_table` (a ``fe_energy`` model's ``energy``)."""
+    return crack_energy.EnergySource(energy_table)

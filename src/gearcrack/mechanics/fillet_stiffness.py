@@ -93,6 +93,7 @@ class FilletModel:
     rules: crack_rules.CrackRules
     include_fillet: bool = True
     include_foundation: bool = True
+    energy: Any = None  # the fe_energy rule's crack_energy.EnergySource
 
     @cached_property
     def _start(self) -> tuple[float, float]:
@@ -522,16 +523,14 @@ def single_tooth_compliance(
         Floor of a cracked section through the centre line, as a fraction of the healthy
         section (0: no floor), as in :func:`tooth_compliance`.
 
-    Returns
-    -------
-    numpy.ndarray
-        Shape ``(C, A)`` [m/N].
+    Returns the compliance of shape ``(C, A)`` [m/N]: with an energy section rule
+    (``crack_rules.ENERGY_RULES``) the whole tooth's plus each crack's own.
     """
     pair = model.pair
     material = (pair.youngs_modulus, pair.face_width, pair.poisson_ratio)
     alpha1 = np.asarray(alpha1, dtype=float)[None, :]
     quadrature = {"nodes": nodes, "min_section_fraction": min_section_fraction}
-    if not cracks or model.rules.section_rule == "compliance":
+    if not cracks or model.rules.section_rule in crack_rules.ENERGY_RULES:
         whole = sum(tooth_compliance(model, model.pinion, alpha1, *material, **quadrature))
         return whole + crack_rules.crack_compliance(model, alpha1, cracks) if cracks else whole
     tip_x, start = _crack_arrays(model, cracks)

@@ -14,12 +14,15 @@ action crosses the centre line, plus what the crack adds to the load's own displ
 crack's faces in frictionless contact), ``fe_crossing`` the earlier reference
 (:func:`gearcrack.mechanics.fe.tooth_stiffness`: read at the crossing point also when cracked,
 faces free to pass through each other); ``fillet_foundation`` has the study default rules
-(:mod:`gearcrack.mechanics.crack_rules`), ``fillet_foundation_tian`` the thesis's
+(:mod:`gearcrack.mechanics.crack_rules`), ``fillet_foundation_fe_energy`` the same rules with
+the ``fe_energy`` section rule (the crack's compliance from the FE's own stress intensity
+factors, :mod:`gearcrack.mechanics.crack_energy`), ``fillet_foundation_tian`` the thesis's
 (:data:`~gearcrack.mechanics.crack_rules.THESIS_RULES`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from typing import Any
@@ -45,6 +48,7 @@ FE_FIELDS = (
     "fe_crossing",
     "thesis",
     "fillet_foundation",
+    "fillet_foundation_fe_energy",
     "fillet_foundation_tian",
     "unit",
 )
@@ -131,13 +135,21 @@ def fe_rows(
 
     ``settings`` are the verification's ``fe`` settings, ``quadrature`` the models' (see
     :func:`analytical`); ``model`` carries the rules of the ``fillet_foundation`` column, the
-    ``_tian`` column has the thesis's rules.
+    ``_fe_energy`` column has them with the ``fe_energy`` section rule, the ``_tian`` column
+    the thesis's rules.
     """
     angle = math.radians(settings["crack_angle_deg"])
     positions = np.linspace(0, 1, settings["contact_positions"])
     alpha1 = contact_alpha1(pair, positions)
     spacing = settings["element_size_modules"] * pair.module
     tian = ff.FilletModel(pair, model.pinion, model.gear, THESIS_RULES)
+    fe_energy = ff.FilletModel(
+        pair,
+        model.pinion,
+        model.gear,
+        dataclasses.replace(model.rules, section_rule="fe_energy"),
+        energy=cracked_tooth.energy_source(),
+    )
     healthy = cracked_tooth.tooth_response(
         model, alpha1, None, spacing=spacing, plane=settings["plane"]
     )
@@ -145,6 +157,7 @@ def fe_rows(
     for percent in settings["crack_levels_percent"]:
         thesis, fillet, crack = analytical(pair, model, alpha1, percent, angle, quadrature)
         _, fillet_tian, _ = analytical(pair, tian, alpha1, percent, angle, quadrature)
+        _, fillet_fe, _ = analytical(pair, fe_energy, alpha1, percent, angle, quadrature)
         cracked = crack if percent > 0 else None
         old = fe.tooth_stiffness(model, alpha1, cracked, spacing=spacing, plane=settings["plane"])
         new = tooth_reference(model, alpha1, cracked, spacing, settings["plane"], healthy)
@@ -158,6 +171,7 @@ def fe_rows(
                     "fe_crossing": float(old.stiffness[i]),
                     "thesis": float(thesis[i]),
                     "fillet_foundation": float(fillet[i]),
+                    "fillet_foundation_fe_energy": float(fillet_fe[i]),
                     "fillet_foundation_tian": float(fillet_tian[i]),
                     "unit": "N m-1",
                 }

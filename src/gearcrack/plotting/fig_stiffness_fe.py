@@ -1,8 +1,9 @@
 """Verification figure: single-tooth stiffness along the path of contact, FE and both models.
 
-Issue 24 sets the earlier comparison beside the new one: ``fillet_foundation_tian`` (the thesis's
-rules) against ``fe_crossing`` (the earlier FE reading) and ``fillet_foundation`` (the default
-rules) against ``fe`` (:mod:`gearcrack.mechanics.cracked_tooth`).
+Issue 24 sets the earlier comparison beside the new ones: ``fillet_foundation_tian`` (the
+thesis's rules) against ``fe_crossing`` (the earlier FE reading), and ``fillet_foundation``
+with the default rules and with the ``fe_energy`` section rule against ``fe``
+(:mod:`gearcrack.mechanics.cracked_tooth`).
 """
 
 from collections.abc import Mapping, Sequence
@@ -11,7 +12,31 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-MODELS = ("fe", "fe_crossing", "thesis", "fillet_foundation", "fillet_foundation_tian")
+from gearcrack.mechanics.verification import FE_FIELDS
+
+#: The stiffness columns of ``stiffness_fe.csv``.
+MODELS = tuple(f for f in FE_FIELDS if f not in ("gear", "crack_level", "contact_position", "unit"))
+#: The error panels below the stiffness: (model column, FE column, title, y limits [%]).
+PANELS = (
+    (
+        "fillet_foundation_fe_energy",
+        "fe",
+        "fe_energy rule (the FE's own K) against the FE",
+        (-30, 30),
+    ),
+    (
+        "fillet_foundation",
+        "fe",
+        "default rules (compliance: the tip strip) against the FE",
+        (-30, 30),
+    ),
+    (
+        "fillet_foundation_tian",
+        "fe_crossing",
+        "before: Tian's rule, contact reading against the FE at the crossing",
+        (-100, 60),
+    ),
+)
 
 
 def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
@@ -23,15 +48,15 @@ def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
     gears = list(dict.fromkeys(row["gear"] for row in rows))
     levels = sorted({float(row["crack_level"]) for row in rows})
     fig, axes = plt.subplots(
-        3,
+        1 + len(PANELS),
         len(gears),
-        figsize=(5.8 * len(gears), 11.5),
+        figsize=(5.8 * len(gears), 3.4 + 2.6 * len(PANELS)),
         layout="constrained",
         squeeze=False,
-        height_ratios=(3, 2, 2),
+        height_ratios=(3,) + (2,) * len(PANELS),
     )
     for column, gear in enumerate(gears):
-        top, new, old = axes[0][column], axes[1][column], axes[2][column]
+        top = axes[0][column]
         for i, level in enumerate(levels):
             chosen = [r for r in rows if r["gear"] == gear and float(r["crack_level"]) == level]
             x = np.array([float(r["contact_position"]) for r in chosen])
@@ -40,37 +65,31 @@ def make_figure(rows: Sequence[Mapping[str, str]]) -> Figure:
             top.plot(x, k["fe"] / 1e8, "o", color=colour, label=f"FE, {level:g} %")
             top.plot(x, k["fillet_foundation"] / 1e8, "-", color=colour, label="fillet_foundation")
             top.plot(x, k["thesis"] / 1e8, ":", color=colour, lw=1.2, label="thesis model")
-            new.plot(
-                x,
-                100 * (k["fillet_foundation"] / k["fe"] - 1),
-                "o-",
-                color=colour,
-                label=f"crack {level:g} %",
-            )
-            old.plot(
-                x,
-                100 * (k["fillet_foundation_tian"] / k["fe_crossing"] - 1),
-                "s--",
-                color=colour,
-                label=f"crack {level:g} %",
-            )
+            for row, (name, reference, _, _) in enumerate(PANELS, start=1):
+                axes[row][column].plot(
+                    x,
+                    100 * (k[name] / k[reference] - 1),
+                    "o-" if reference == "fe" else "s--",
+                    color=colour,
+                    label=f"crack {level:g} %",
+                )
         top.set(
             ylabel=r"single-tooth stiffness, no Hertz [$10^8$ N/m]",
             title=f"{gear} pinion: FE (points) and both models",
             yscale="log",
         )
         top.grid(True, which="both", alpha=0.3)
-        for ax, title in (
-            (new, "new: default rules against the FE (load reading, face contact)"),
-            (old, "before: Tian's rule, contact reading against the FE at the crossing"),
-        ):
+        for row, (_, _, title, limits) in enumerate(PANELS, start=1):
+            ax = axes[row][column]
             ax.axhspan(-5, 5, color="C2", alpha=0.15, label="healthy target 5 %")
             ax.axhspan(-10, 10, color="C2", alpha=0.08, label="target to 50 %: 10 %")
             ax.axhspan(-20, 20, color="C2", alpha=0.04, label="target to the largest: 20 %")
             ax.axhline(0, color="0.4", lw=0.8)
-            ax.set(ylabel="fillet_foundation / FE - 1 [%]", title=title, ylim=(-100, 60))
+            ax.set(ylabel="fillet_foundation / FE - 1 [%]", title=title, ylim=limits)
             ax.grid(True, alpha=0.3)
-        old.set_xlabel("position along the tooth's path of contact (0 = start, 1 = tip) [-]")
+        axes[-1][column].set_xlabel(
+            "position along the tooth's path of contact (0 = start, 1 = tip) [-]"
+        )
     axes[0][-1].legend(fontsize=7, ncols=2, loc="upper right")
     axes[1][-1].legend(fontsize=7, loc="lower left", ncols=2)
     return fig

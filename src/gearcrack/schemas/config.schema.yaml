@@ -428,8 +428,10 @@ $defs:
               line from the crack tip parallel to the centre line); compliance: whole sections
               plus the crack's own compliance from its stress intensity factor, by the
               energy-release rate: the section through the crack tip as the handbook's
-              edge-cracked strip, a closed crack releasing only its sliding mode
-            enum: [tian, compliance]
+              edge-cracked strip, a closed crack releasing only its sliding mode; fe_energy:
+              the same energy release with the stress intensity factors of our finite elements
+              of the tooth itself (a table per gearbox, about 30 s; the verification extra)
+            enum: [tian, compliance, fe_energy]
             default: compliance
           reading_point:
             description: >-

@@ -199,7 +199,15 @@ class Study:
             elif extra:
                 percent = tuple(sorted({*crack.extra_levels_percent, *extra}))
                 crack = dataclasses.replace(crack, extra_levels_percent=percent)
-            dataset = pipeline.stiffness_stage(settings.gearbox, crack, settings.stiffness, fault)
+            from gearcrack.mechanics import cracked_tooth  # noqa: PLC0415 (fe_energy's FE)
+
+            dataset = pipeline.stiffness_stage(
+                settings.gearbox,
+                crack,
+                settings.stiffness,
+                fault,
+                energy_source=cracked_tooth.energy_source,
+            )
             dataset.attrs.update(settings.provenance())
             self._stiffness_cache[extra] = dataset
         return self._stiffness_cache[extra].copy()

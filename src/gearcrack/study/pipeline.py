@@ -9,9 +9,10 @@ file's content.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict
 from typing import Any
 
@@ -62,13 +63,16 @@ def stiffness_stage(
     crack: CrackSettings,
     stiffness: StiffnessSettings,
     fault: FaultSettings | None,
+    energy_source: Callable[[], Any] | None = None,
 ) -> xr.Dataset:
     """Stage 1, ``stiffness.nc``: k_t of every crack level and of the sample cracks (ch. 3).
 
     ``stiffness.model`` chooses the thesis's model or ``fillet_foundation``
     (:mod:`gearcrack.mechanics.stiffness_models`); crack levels are percent of that model's full
     crack.  A ``fault`` of another kind than a crack (None: a crack) gives the fault's levels
-    instead (:func:`fault_stiffness_stage`).
+    instead (:func:`fault_stiffness_stage`).  ``energy_source`` makes the FE table source of
+    the ``fe_energy`` crack rule (:func:`gearcrack.mechanics.cracked_tooth.energy_source`;
+    passed in by the callers that may run it, so that this module imports no FE).
     """
     if active_fault(fault):
         return fault_stiffness_stage(gearbox, crack, stiffness, fault)
@@ -105,8 +109,11 @@ def stiffness_stage(
         cracked_tooth=crack.cracked_tooth,
         nodes=stiffness.quadrature_nodes,
         min_section_fraction=stiffness.min_section_fraction,
-        model=stiffness_models.stiffness_model(
-            model, pair, gearbox, stiffness_models.crack_rules(stiffness)
+        model=_with_energy(
+            stiffness_models.stiffness_model(
+                model, pair, gearbox, stiffness_models.crack_rules(stiffness)
+            ),
+            energy_source,
         ),
     )
     k_t = dataset["mesh_stiffness"]
@@ -120,6 +127,14 @@ def stiffness_stage(
             float(k_t[where].mean()),
         )
     return dataset
+
+
+def _with_energy(model, energy_source: Callable[[], Any] | None):
+    """``model`` with a new FE table source if its crack rule is ``fe_energy`` (else as is)."""
+    rules = getattr(model, "rules", None)
+    if energy_source is None or rules is None or rules.section_rule != "fe_energy":
+        return model
+    return dataclasses.replace(model, energy=energy_source())
 
 
 def fault_stiffness_stage(

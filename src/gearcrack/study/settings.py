@@ -209,7 +209,7 @@ class StiffnessSettings:
     quadrature_nodes: int
     min_section_fraction: float
     # fillet_foundation's rules (gearcrack.mechanics.crack_rules; issue 24)
-    crack_section_rule: Literal["tian", "compliance"]
+    crack_section_rule: Literal["tian", "compliance", "fe_energy"]
     reading_point: Literal["contact", "centre_line"]
     shear: Literal["uniform", "tapered"]
 

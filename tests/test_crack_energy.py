@@ -1,0 +1,169 @@
+"""The ``fe_energy`` crack rule's energy integral (gearcrack.mechanics.crack_energy).
+
+The integral is checked on a straight-sided tooth (constant half thickness H), whose ligament
+b(q) = H + x_0 - q sin(nu) is linear, against closed forms; the FE table itself is checked
+against the FE stiffness in the stiffness verification (tests/test_regression.py).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from gearcrack.mechanics import crack_energy, crack_rules
+from gearcrack.mechanics.stiffness import Crack
+
+HALF = 3.0e-3  # H [m]
+START = (2.5e-3, 0.02)  # (x_0, y_0) [m]
+ANGLE = math.pi / 4
+
+
+@dataclass(frozen=True)
+class Pair:
+    face_width: float = 0.016
+    youngs_modulus: float = 2.0e11
+
+
+class Profile:
+    def half_thickness_at(self, y):
+        return np.full(np.shape(y), HALF)
+
+
+@dataclass(frozen=True)
+class StraightTooth:
+    pair: Pair = Pair()
+    pinion: Profile = Profile()
+
+    def crack_start(self):
+        return START
+
+    def full_crack_length(self, angle):
+        return 2 * START[0] / math.sin(angle)
+
+
+def table(weighted, lengths, alpha1=(0.0, 0.5)):
+    return crack_energy.EnergyTable(
+        ANGLE, np.asarray(lengths, float), np.asarray(alpha1, float), np.asarray(weighted, float)
+    )
+
+
+def factor(model):
+    return 2 * model.pair.face_width / model.pair.youngs_modulus
+
+
+def test_end_length_leaves_the_set_ligament():
+    model = StraightTooth()
+    # b = H + x_0 - q sin(nu) = END_LIGAMENT * 2 H
+    expected = (HALF + START[0] - crack_energy.END_LIGAMENT * 2 * HALF) / math.sin(ANGLE)
+    assert crack_energy.end_length(model, ANGLE) == pytest.approx(expected, rel=1e-10)
+
+
+def test_constant_release_gives_a_compliance_linear_in_the_length():
+    """K^2 = K0^2 everywhere (g = K0^2 b, linear here): Delta C = (2L/E) K0^2 q exactly."""
+    model = StraightTooth()
+    grid = np.linspace(0, 4e-3, 6)
+    k0_squared = 7.0e5
+    g = k0_squared * crack_energy.ligament(model, grid, ANGLE)
+    lengths = np.array([0.3e-3, 1.0e-3, 2.45e-3, 4e-3])
+    out = crack_energy.crack_compliance(model, table(np.column_stack([g, g]), grid), [0.0], lengths)
+    assert out.shape == (4, 1)
+    np.testing.assert_allclose(out[:, 0], factor(model) * k0_squared * lengths, rtol=1e-12)
+
+
+def test_release_growing_with_the_length_against_its_closed_form():
+    """A release growing as g = c s (K^2 = c s / b): its integral in closed form."""
+    model = StraightTooth()
+    grid = np.linspace(0, 4e-3, 9)
+    c = 3.0e8
+    lengths = np.array([0.7e-3, 2.0e-3, 3.99e-3])
+    out = crack_energy.crack_compliance(
+        model, table(np.column_stack([c * grid, c * grid]), grid), [0.2], lengths
+    )
+    b0, k = HALF + START[0], math.sin(ANGLE)
+    exact = c * (-lengths / k - b0 / k**2 * np.log((b0 - k * lengths) / b0))
+    np.testing.assert_allclose(out[:, 0], factor(model) * exact, rtol=1e-10)
+
+
+def test_contact_positions_interpolate_linearly_and_clamp():
+    model = StraightTooth()
+    grid = np.linspace(0, 4e-3, 5)
+    g = np.column_stack([1e8 * grid, 3e8 * grid])
+    out = crack_energy.crack_compliance(model, table(g, grid), [-0.1, 0.0, 0.25, 0.5, 0.9], [3e-3])
+    low, high = out[0, 1], out[0, 3]
+    assert out[0, 0] == low and out[0, 4] == high  # clamped outside the table
+    assert high == pytest.approx(3 * low, rel=1e-12)
+    assert out[0, 2] == pytest.approx((low + high) / 2, rel=1e-12)
+
+
+def test_a_crack_beyond_the_table_is_refused():
+    model = StraightTooth()
+    grid = np.linspace(0, 4e-3, 5)
+    with pytest.raises(ValueError, match="fe_energy rule's table"):
+        crack_energy.crack_compliance(model, table(np.ones((5, 2)), grid), [0.0], [4.1e-3])
+
+
+def test_the_healthy_tooth_needs_no_table(thesis_fillet_model):
+    """A zero-length crack (the checks' healthy k_t) must not start the FE."""
+    calls = []
+    source = crack_energy.EnergySource(lambda model, angle: calls.append(angle))
+    rules = dataclasses.replace(thesis_fillet_model.rules, section_rule="fe_energy")
+    model = dataclasses.replace(thesis_fillet_model, rules=rules, energy=source)
+    out = crack_rules.crack_compliance(model, np.array([0.1, 0.3]), [Crack(0.0, 0.0, ANGLE)])
+    assert np.all(out == 0) and calls == []
+
+
+def test_a_source_computes_each_angle_once_and_a_model_without_one_is_refused(
+    thesis_fillet_model,
+):
+    calls = []
+    grid = np.linspace(0, 4e-3, 5)
+
+    def compute(model, angle):
+        calls.append(angle)
+        return table(np.ones((5, 2)), grid)
+
+    source = crack_energy.EnergySource(compute)
+    model = dataclasses.replace(thesis_fillet_model, energy=source)
+    first = crack_energy.table_of(model, ANGLE)
+    assert crack_energy.table_of(model, ANGLE) is first and calls == [ANGLE]
+    with pytest.raises(ValueError, match="fe_energy: this model has no FE table source"):
+        crack_energy.table_of(thesis_fillet_model, ANGLE)
+
+
+def test_the_stiffness_stage_hands_the_rule_its_source():
+    """pipeline.stiffness_stage: the fe_energy model gets the caller's source, and uses it.
+
+    A source whose table releases nothing leaves every crack level at the healthy k_t; without
+    a source the stage refuses, naming the setting.
+    """
+    from gearcrack.study import api, pipeline, stages  # noqa: PLC0415
+
+    study = api.Study.from_gearbox(
+        "config/gearboxes/thesis.yaml",
+        stiffness={"model": "fillet_foundation", "crack_section_rule": "fe_energy"},
+    )
+    settings = study.study.stage(stages.sections("stiffness"))
+    made = []
+
+    def silent_source():
+        def compute(model, angle):
+            made.append(angle)
+            grid = np.linspace(0, 10 * model.full_crack_length(angle), 3)
+            return table(np.zeros((3, 2)), grid, (model.pair.alpha1_start, model.pair.alpha1_end))
+
+        return crack_energy.EnergySource(compute)
+
+    def stage(source):
+        return pipeline.stiffness_stage(
+            settings.gearbox, settings.crack, settings.stiffness, None, energy_source=source
+        )
+
+    k_t = stage(silent_source)["mesh_stiffness"].to_numpy()
+    assert len(made) == 1 and k_t.shape[0] > 2
+    np.testing.assert_array_equal(k_t, np.broadcast_to(k_t[0], k_t.shape))
+    with pytest.raises(ValueError, match="crack_section_rule fe_energy"):
+        stage(None)
