@@ -2,7 +2,8 @@
 
 Measures, side by side in one run on this machine:
 * the stiffness of every crack level of the thesis study, by the thesis's model and by
-  ``fillet_foundation`` at the same 72 levels (percent of each model's full crack);
+  ``fillet_foundation`` at the same 72 levels (percent of each model's full crack), with the
+  default rules and with the ``fe_energy`` crack rule (its FE table cold, then kept);
 * one crack level's simulation by gearcrack (periodic steady state, exponential midpoint)
   against scipy's ``solve_ivp(method="BDF")`` with the analytic Jacobian and without one
   (finite differences, the naive baseline), at tolerances that make the baseline agree with
@@ -18,6 +19,7 @@ Writes ``results/benchmarks.json`` and prints a table.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -36,6 +38,7 @@ from gearcrack.dynamics.solvers import (
     simulate_absolute_ivp,
     simulate_ivp,
 )
+from gearcrack.mechanics import cracked_tooth
 from gearcrack.mechanics.stiffness import mesh_stiffness
 from gearcrack.mechanics.stiffness_models import crack_rules, fillet_model
 from gearcrack.study import config
@@ -116,28 +119,44 @@ def ode15s_emulation(study: config.Study) -> dict[str, float]:
 
 
 def fillet_stiffness_timing(study: config.Study, thesis_s: float) -> dict[str, float]:
-    """All crack levels of the thesis grid by fillet_foundation, beside the thesis's model."""
+    """All crack levels of the thesis grid by fillet_foundation, beside the thesis's model.
+
+    With the default rules and with the ``fe_energy`` section rule: its FE table once (cold),
+    then the levels from the kept table.
+    """
     settings = study.settings
-    model = fillet_model(study.pair, study.gearbox, crack_rules(settings.stiffness))
+    rules = crack_rules(settings.stiffness)
+    model = fillet_model(study.pair, study.gearbox, rules)
     angle = math.radians(settings.crack.angle_deg)
     full = model.full_crack_length(angle)
     cracks = [
         crack_from_length(study.pair, level.percent / 100 * full, angle, model.q1_max(angle))
         for level in study.levels
     ]
-    seconds, _ = timed(
-        lambda: model.mesh_stiffness(
+
+    def levels(chosen):
+        return chosen.mesh_stiffness(
             cracks,
             samples_per_mesh=settings.stiffness.samples_per_mesh,
             cracked_tooth=settings.crack.cracked_tooth,
             nodes=48,
             min_section_fraction=0.0,
-        ),
-        repeat=3,
+        )
+
+    seconds, _ = timed(lambda: levels(model), repeat=3)
+    fe_model = dataclasses.replace(
+        model,
+        rules=dataclasses.replace(rules, section_rule="fe_energy"),
+        energy=cracked_tooth.energy_source(),
     )
+    cold, _ = timed(lambda: levels(fe_model))
+    warm, _ = timed(lambda: levels(fe_model), repeat=3)
     return {
         "stiffness_fillet_foundation_all_levels_s": seconds,
         "fillet_over_thesis": seconds / thesis_s,
+        "stiffness_fe_energy_cold_s": cold,
+        "stiffness_fe_energy_kept_table_s": warm,
+        "fe_energy_kept_over_compliance": warm / seconds,
     }
 
 

@@ -159,8 +159,10 @@ study_settings:
       model: fillet_foundation
       # fillet_foundation's rules (issue 24; the schema's defaults, written out): whole sections
       # plus the crack's compliance from its stress intensity factor (tian: the thesis's
-      # section rule), the deflection read where the line of action crosses the centre line
-      # (contact: at the contact), the shear a tapered section carries (uniform: eq 3.14).
+      # section rule; fe_energy: K from our FE of the tooth, right also for deep cracks loaded
+      # low on the path, +30 s for the FE table), the deflection read where the line of action
+      # crosses the centre line (contact: at the contact), the shear a tapered section carries
+      # (uniform: eq 3.14).
       crack_section_rule: compliance
       reading_point: centre_line
       shear: tapered

@@ -16,6 +16,7 @@ import pytest
 
 from gearcrack.mechanics import crack_energy, crack_rules
 from gearcrack.mechanics.stiffness import Crack
+from gearcrack.study import api, pipeline, stages
 
 HALF = 3.0e-3  # H [m]
 START = (2.5e-3, 0.02)  # (x_0, y_0) [m]
@@ -140,8 +141,6 @@ def test_the_stiffness_stage_hands_the_rule_its_source():
     A source whose table releases nothing leaves every crack level at the healthy k_t; without
     a source the stage refuses, naming the setting.
     """
-    from gearcrack.study import api, pipeline, stages  # noqa: PLC0415
-
     study = api.Study.from_gearbox(
         "config/gearboxes/thesis.yaml",
         stiffness={"model": "fillet_foundation", "crack_section_rule": "fe_energy"},

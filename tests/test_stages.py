@@ -1,11 +1,12 @@
 """The stage graph (gearcrack.study.stages): stated once, and what follows from it."""
 
+import dataclasses
 import math
 
 import pytest
 
 from gearcrack.dynamics.variables import signal_variables
-from gearcrack.study import code, stages
+from gearcrack.study import code, resources, stages
 from gearcrack.study.resources import MEMORY_MARGIN, StudySize
 
 from .conftest import ROOT
@@ -112,3 +113,11 @@ def test_a_stage_row_without_its_rule_stops_the_workflow(tmp_path):
     assert result.returncode != 0
     assert "stage 'orphan' of gearcrack.study.stages has no rule" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_a_stiffness_job_with_the_fe_table_asks_for_its_memory(thesis_study):
+    """The fe_energy rule's FE table (338 MB measured) is in the stiffness and sweep jobs' peak."""
+    fe = dataclasses.replace(SIZE, fe_table=True)
+    for rule in ("stiffness", "sweep_point"):
+        assert stages.peak_mb(rule, fe, 0.0) >= 338 > stages.peak_mb(rule, SIZE, 0.0)
+    assert not resources.study_size(thesis_study).fe_table

@@ -35,13 +35,18 @@ def simulate_peak_mb(steps_per_revolution: float, level_samples: float) -> float
     return 111 + 3.5e-3 * steps_per_revolution + 2.9e-4 * level_samples
 
 
-def stiffness_peak_mb(angle_samples: int, cracks: int) -> float:
+#: What the ``fe_energy`` crack rule's FE table adds to a stiffness job [MB]: measured 338 MB
+#: peak against the 141 MB of the line below at 27 cracks x 3800 angles (thesis pinion).
+FE_TABLE_MB = 200.0
+
+
+def stiffness_peak_mb(angle_samples: int, cracks: int, fe_table: bool = False) -> float:
     """Peak of a stiffness job [MB]: 110 MB + 0.3 kB per (crack, pinion angle) sample.
 
     Measured: 113 MB at 11 cracks x 3800 angles, 577 MB at 11 x 190 000, 1590 MB at
-    26 x 190 000 (thesis gearbox, thesis model).
+    26 x 190 000 (thesis gearbox, thesis model); plus :data:`FE_TABLE_MB` with an FE table.
     """
-    return 110 + 3.0e-4 * cracks * angle_samples
+    return 110 + 3.0e-4 * cracks * angle_samples + (FE_TABLE_MB if fe_table else 0.0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,6 +65,7 @@ class StudySize:
     also_analyse: int
     signal_variables: int  # variables of signals.nc (more with friction)
     full: bool = True  # a whole study (noise campaign); False: a sweep point's data only
+    fe_table: bool = False  # the stiffness job computes the fe_energy rule's FE table
 
 
 def study_size(study: Study) -> StudySize:
@@ -79,6 +85,8 @@ def study_size(study: Study) -> StudySize:
         realizations=noise.realizations,
         also_analyse=len(settings.also_analyse),
         signal_variables=len(signal_variables(friction=settings.dynamics.friction.active)),
+        fe_table=settings.stiffness.model == "fillet_foundation"
+        and settings.stiffness.crack_section_rule == "fe_energy",
     )
 
 

@@ -108,7 +108,7 @@ class Stage:
 
 
 def _stiffness_memory(size: StudySize, _input_mb: float) -> float:
-    return stiffness_peak_mb(size.angle_samples, size.levels + size.sample_cracks)
+    return stiffness_peak_mb(size.angle_samples, size.levels + size.sample_cracks, size.fe_table)
 
 
 def _simulate_memory(size: StudySize, _input_mb: float) -> float:
