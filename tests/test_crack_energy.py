@@ -13,10 +13,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
+import xarray as xr
+import yaml
 
 from gearcrack.mechanics import crack_energy, crack_rules
 from gearcrack.mechanics.stiffness import Crack
 from gearcrack.study import api, pipeline, stages
+
+from .conftest import ROOT, coarse_thesis_config
+from .regression import copy_working_tree, run_snakemake
 
 HALF = 3.0e-3  # H [m]
 START = (2.5e-3, 0.02)  # (x_0, y_0) [m]
@@ -166,3 +171,28 @@ def test_the_stiffness_stage_hands_the_rule_its_source():
     np.testing.assert_array_equal(k_t, np.broadcast_to(k_t[0], k_t.shape))
     with pytest.raises(ValueError, match="crack_section_rule fe_energy"):
         stage(None)
+
+
+@pytest.mark.workflow
+def test_a_study_with_the_rule_builds_and_the_api_agrees(tmp_path, workflow_config):
+    """`crack_section_rule: fe_energy` in a study's YAML: the workflow's stiffness.nc, the API's.
+
+    The same numbers by both (each computes its FE table), and the FE's crack softer at the
+    largest level than the tip strip's (the miss of modelling note 32).
+    """
+    copy_working_tree(ROOT, tmp_path, skip=("tests/", "results/"))
+    cfg = coarse_thesis_config(workflow_config, "fe_check", levels_per_job=4)
+    stiffness = cfg["study_settings"]["fe_check"]["stiffness"]
+    stiffness |= {"model": "fillet_foundation", "crack_section_rule": "fe_energy"}
+    (tmp_path / "config/config.yaml").write_text(yaml.safe_dump(cfg))
+    result = run_snakemake(tmp_path, "-j2", "results/fe_check/stiffness.nc")
+    assert result.returncode == 0, result.stderr[-3000:]
+    built = xr.load_dataset(tmp_path / "results/fe_check/stiffness.nc", engine="netcdf4")
+    assert built.attrs["crack_section_rule"] == "fe_energy"
+    ours = api.Study.from_config(tmp_path / "config/config.yaml", "fe_check").stiffness()
+    xr.testing.assert_equal(ours, built)
+    stiffness["crack_section_rule"] = "compliance"
+    (tmp_path / "config/config.yaml").write_text(yaml.safe_dump(cfg))
+    strip = api.Study.from_config(tmp_path / "config/config.yaml", "fe_check").stiffness()
+    k_fe, k_strip = built["mesh_stiffness"][-1], strip["mesh_stiffness"][-1]
+    assert float(k_fe.min()) < 0.99 * float(k_strip.min())
