@@ -18,7 +18,7 @@ import yaml
 
 from gearcrack.mechanics import crack_energy, crack_rules
 from gearcrack.mechanics.stiffness import Crack
-from gearcrack.study import api, pipeline, stages
+from gearcrack.study import api, checks, pipeline, stages
 
 from .conftest import ROOT, coarse_thesis_config
 from .regression import copy_working_tree, run_snakemake
@@ -196,3 +196,14 @@ def test_a_study_with_the_rule_builds_and_the_api_agrees(tmp_path, workflow_conf
     strip = api.Study.from_config(tmp_path / "config/config.yaml", "fe_check").stiffness()
     k_fe, k_strip = built["mesh_stiffness"][-1], strip["mesh_stiffness"][-1]
     assert float(k_fe.min()) < 0.99 * float(k_strip.min())
+
+
+def test_the_rule_without_its_finite_elements_is_refused_naming_the_key():
+    study = api.Study.from_gearbox(
+        "config/gearboxes/thesis.yaml",
+        stiffness={"model": "fillet_foundation", "crack_section_rule": "fe_energy"},
+    ).study
+    assert checks._fe_energy_problems(study) == []
+    (problem,) = checks._fe_energy_problems(study, find_spec=lambda name: None)
+    assert problem.startswith("stiffness.crack_section_rule: fe_energy")
+    assert "skfem, triangle" in problem and "gearcrack[verification]" in problem

@@ -56,6 +56,8 @@ END_LIGAMENT = 0.01
 ELEMENT_SIZE_MODULES = 0.05
 #: Gauss-Legendre nodes per table interval of the energy integral.
 NODES = 16
+#: The modules the FE table needs (the packages of the ``verification`` extra).
+FE_PACKAGES = ("skfem", "triangle")
 
 
 @dataclass(frozen=True)

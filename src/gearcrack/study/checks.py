@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import importlib.util
 import itertools
 import json
 import math
@@ -20,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 from gearcrack.dynamics.variables import signal_variables
 from gearcrack.mechanics import stiffness_models
+from gearcrack.mechanics.crack_energy import FE_PACKAGES
 from gearcrack.mechanics.geometry import GearPair
 from gearcrack.mechanics.stiffness import Crack
 from gearcrack.signals import catalogue
@@ -62,9 +64,24 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
         errors += found
         warnings += cautions
     errors += _stability_problems(study) + _friction_problems(study)
-    errors += _rim_problems(study)
+    errors += _rim_problems(study) + _fe_energy_problems(study)
     warnings += _torque_warnings(study)
     return errors, warnings
+
+
+def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> list[str]:
+    """An error if the ``fe_energy`` crack rule is chosen without its finite elements."""
+    stiffness = study.settings.stiffness
+    if stiffness.model == "thesis" or stiffness.crack_section_rule != "fe_energy":
+        return []
+    missing = [name for name in FE_PACKAGES if find_spec(name) is None]
+    if not missing:
+        return []
+    return [
+        "stiffness.crack_section_rule: fe_energy takes the crack's K from our finite elements, "
+        f"which need {', '.join(missing)} (pip install 'gearcrack[verification]'); "
+        "or choose compliance"
+    ]
 
 
 def _friction_problems(study: Study) -> list[str]:
