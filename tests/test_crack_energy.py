@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +20,7 @@ import yaml
 from gearcrack.mechanics import crack_energy, crack_rules
 from gearcrack.mechanics.stiffness import Crack
 from gearcrack.study import api, checks, pipeline, stages
+from gearcrack.study.settings import ConfigError
 
 from .conftest import ROOT, coarse_thesis_config
 from .regression import copy_working_tree, run_snakemake
@@ -207,3 +209,28 @@ def test_the_rule_without_its_finite_elements_is_refused_naming_the_key():
     (problem,) = checks._fe_energy_problems(study, find_spec=lambda name: None)
     assert problem.startswith("stiffness.crack_section_rule: fe_energy")
     assert "skfem, triangle" in problem and "gearcrack[verification]" in problem
+
+
+def test_a_crack_beyond_the_rule_s_table_is_refused_before_any_job():
+    """A crack inside the tooth but past the table's 1 % ligament: fe_energy refuses it.
+
+    The thesis pinion's table ends at 7.03 mm, the crack leaves its flank past 7.04 mm (the
+    compliance rule takes the 7.04 mm crack).
+    """
+
+    def study(rule):
+        return api.Study.from_gearbox(
+            "config/gearboxes/thesis.yaml",
+            stiffness={"model": "fillet_foundation", "crack_section_rule": rule},
+            crack={"sample_cracks_m": [[4.32e-3, 2.715e-3]]},
+        )
+
+    study("compliance")
+    with pytest.raises(ConfigError) as refused:
+        study("fe_energy")
+    assert re.fullmatch(
+        r"config: study_settings\.thesis\.crack\.sample_cracks_m\[0\]: a crack of 7\.04 mm "
+        r"leaves less than 1 % of the tooth's width beyond its tip, past the fe_energy rule's "
+        r"FE table \(7\.03 mm\)",
+        str(refused.value),
+    )

@@ -147,7 +147,7 @@ def crack_compliance(
     if np.any(lengths > grid[-1] * (1 + 1e-12)):
         raise ValueError(
             f"a crack of {lengths.max():.4g} m is longer than the fe_energy rule's table "
-            f"({grid[-1]:.4g} m, where {END_LIGAMENT:.0%} of the tooth's width is left)"
+            f"({grid[-1]:.4g} m, where {100 * END_LIGAMENT:g} % of the tooth's width is left)"
         )
     g = np.array(
         [np.interp(alpha1, table.alpha1, row) for row in table.weighted_release]

@@ -20,8 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from gearcrack.dynamics.variables import signal_variables
-from gearcrack.mechanics import stiffness_models
-from gearcrack.mechanics.crack_energy import FE_PACKAGES
+from gearcrack.mechanics import crack_energy, stiffness_models
 from gearcrack.mechanics.geometry import GearPair
 from gearcrack.mechanics.stiffness import Crack
 from gearcrack.signals import catalogue
@@ -74,13 +73,26 @@ def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> lis
     stiffness = study.settings.stiffness
     if stiffness.model == "thesis" or stiffness.crack_section_rule != "fe_energy":
         return []
-    missing = [name for name in FE_PACKAGES if find_spec(name) is None]
-    if not missing:
-        return []
+    missing = [name for name in crack_energy.FE_PACKAGES if find_spec(name) is None]
+    if missing:
+        return [
+            "stiffness.crack_section_rule: fe_energy takes the crack's K from our finite "
+            f"elements, which need {', '.join(missing)} (pip install "
+            "'gearcrack[verification]'); or choose compliance"
+        ]
+    model = stiffness_models.fillet_model(study.pair, study.gearbox, stiffness_models.THESIS_RULES)
+    angle = math.radians(study.settings.crack.angle_deg)
+    end = crack_energy.end_length(model, angle)
+    q1_max = model.q1_max(angle)
+    lengths = {"crack.q2_max_fraction": max(c.crack.q1 + c.crack.q2 for c in study.levels)}
+    for i, (q1, q2) in enumerate(study.settings.crack.sample_cracks_m):
+        lengths[f"crack.sample_cracks_m[{i}]"] = q1 if q2 == 0 else q1_max + q2
     return [
-        "stiffness.crack_section_rule: fe_energy takes the crack's K from our finite elements, "
-        f"which need {', '.join(missing)} (pip install 'gearcrack[verification]'); "
-        "or choose compliance"
+        f"{key}: a crack of {length * 1e3:.2f} mm leaves less than "
+        f"{100 * crack_energy.END_LIGAMENT:g} % of the tooth's width beyond its tip, past the "
+        f"fe_energy rule's FE table ({end * 1e3:.2f} mm)"
+        for key, length in lengths.items()
+        if length > end
     ]
 
 
