@@ -209,6 +209,12 @@ def test_the_rule_without_its_finite_elements_is_refused_naming_the_key():
     (problem,) = checks._fe_energy_problems(study, find_spec=lambda name: None)
     assert problem.startswith("stiffness.crack_section_rule: fe_energy")
     assert "skfem, triangle" in problem and "gearcrack[verification]" in problem
+    spall = api.Study.from_gearbox(  # the rules serve its healthy beams only
+        "config/gearboxes/thesis.yaml",
+        stiffness={"model": "fillet_foundation", "crack_section_rule": "fe_energy"},
+        fault={"kind": "spall"},
+    ).study
+    assert checks._fe_energy_problems(spall, find_spec=lambda name: None) == []
 
 
 def test_a_crack_beyond_the_rule_s_table_is_refused_before_any_job():

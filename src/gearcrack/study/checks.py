@@ -69,9 +69,16 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
 
 
 def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> list[str]:
-    """An error if the ``fe_energy`` crack rule is chosen without its finite elements."""
+    """Errors if the ``fe_energy`` crack rule lacks its finite elements or its table's range.
+
+    A study of another fault kind uses the rules for its healthy beams only: nothing to check.
+    """
     stiffness = study.settings.stiffness
-    if stiffness.model == "thesis" or stiffness.crack_section_rule != "fe_energy":
+    if (
+        stiffness.model == "thesis"
+        or stiffness.crack_section_rule != "fe_energy"
+        or active_fault(study.settings.fault)
+    ):
         return []
     missing = [name for name in crack_energy.FE_PACKAGES if find_spec(name) is None]
     if missing:
