@@ -19,7 +19,7 @@ import yaml
 
 from gearcrack.mechanics import crack_energy, crack_rules
 from gearcrack.mechanics.stiffness import Crack
-from gearcrack.study import api, checks, pipeline, stages
+from gearcrack.study import api, checks, crack_stages, pipeline, stages
 from gearcrack.study.settings import ConfigError
 
 from .conftest import ROOT, coarse_thesis_config
@@ -168,9 +168,19 @@ def test_the_stiffness_stage_hands_the_rule_its_source():
             settings.gearbox, settings.crack, settings.stiffness, None, energy_source=source
         )
 
-    k_t = stage(silent_source)["mesh_stiffness"].to_numpy()
+    dataset = stage(silent_source)
+    k_t = dataset["mesh_stiffness"].to_numpy()
     assert len(made) == 1 and k_t.shape[0] > 2
     np.testing.assert_array_equal(k_t, np.broadcast_to(k_t[0], k_t.shape))
+    # stiffness.nc keeps the table: the growth stage's model reads it back, no FE
+    assert dataset["crack_energy_release"].shape == (3, 2)
+    assert dataset.attrs["energy_crack_angle"] == pytest.approx(math.radians(45))
+    model = crack_stages.stiffness_model(settings.gearbox, settings.stiffness, dataset)
+    kept = crack_energy.table_of(model, dataset.attrs["energy_crack_angle"])
+    np.testing.assert_array_equal(kept.lengths, dataset["energy_crack_length"].to_numpy())
+    assert len(made) == 1
+    with pytest.raises(ValueError, match="keeps the fe_energy table of"):
+        crack_energy.table_of(model, 0.5)
     with pytest.raises(ValueError, match="crack_section_rule fe_energy"):
         stage(None)
 
@@ -198,6 +208,17 @@ def test_a_study_with_the_rule_builds_and_the_api_agrees(tmp_path, workflow_conf
     strip = api.Study.from_config(tmp_path / "config/config.yaml", "fe_check").stiffness()
     k_fe, k_strip = built["mesh_stiffness"][-1], strip["mesh_stiffness"][-1]
     assert float(k_fe.min()) < 0.99 * float(k_strip.min())
+    # The growth stage's pair stiffness reads the kept table (no second FE table)
+    stiffness["crack_section_rule"] = "fe_energy"
+    (tmp_path / "config/config.yaml").write_text(yaml.safe_dump(cfg))
+    result = run_snakemake(tmp_path, "-j2", "results/fe_check/growth.nc")
+    assert result.returncode == 0, result.stderr[-3000:]
+    growth = xr.load_dataset(tmp_path / "results/fe_check/growth.nc", engine="netcdf4")
+    hours = growth["cumulative_hours"].to_numpy()  # NaN below the initial crack
+    grows = np.isfinite(hours)
+    assert grows[-1] and hours[grows].max() > 0 and np.all(np.diff(hours[grows]) >= 0)
+    log = (tmp_path / "results/fe_check/logs/growth.log").read_text()
+    assert "done in" in log
 
 
 def test_the_rule_without_its_finite_elements_is_refused_naming_the_key():

@@ -29,6 +29,8 @@ limits of the strip; faster in bending), so the table holds g = (K_I^2 + K_II^2)
 varies slowly; g is linear between the table's lengths (zero at q = 0, where K^2 ~ q) and
 between its contact positions in alpha_1 (clamped outside), and
 Delta C = (2 L / E) int g / b ds is summed by Gauss-Legendre over each table interval.
+stiffness.nc keeps the table (:data:`STORED`), so that the growth stage's pair stiffness reads
+it instead of computing it again.
 """
 
 from __future__ import annotations
@@ -120,6 +122,52 @@ class EnergySource:
         if angle not in self.tables:
             self.tables[angle] = self.compute(model, angle)
         return self.tables[angle]
+
+
+#: stiffness.nc's names of a kept table: its variable, its two dimensions, its angle's attribute.
+STORED = ("crack_energy_release", "energy_crack_length", "energy_alpha1", "energy_crack_angle")
+
+
+def stored_variables(source: EnergySource) -> tuple[dict, dict, dict]:
+    """(data variables, coordinates, attributes) of the table ``source`` computed, for a Dataset.
+
+    Empty if it computed none (no crack needed one); the stiffness stage writes them into
+    stiffness.nc, so that the later stages (growth) read the table instead of rerunning the FE.
+    """
+    if not source.tables:
+        return {}, {}, {}
+    ((angle, table),) = source.tables.items()
+    name, length, alpha1, angle_attr = STORED
+    units = {"units": "Pa2 m2 N-2", "long_name": "(K_I^2 + K_II^2) b of the fe_energy FE table"}
+    coords = {
+        length: (
+            length,
+            table.lengths,
+            {"units": "m", "long_name": "fe_energy table's crack length"},
+        ),
+        alpha1: (alpha1, table.alpha1, {"units": "rad", "long_name": "fe_energy table's alpha_1"}),
+    }
+    return {name: ((length, alpha1), table.weighted_release, units)}, coords, {angle_attr: angle}
+
+
+def stored_source(dataset) -> EnergySource:
+    """A source that gives back the table kept in a stiffness.nc (:func:`stored_variables`)."""
+    name, length, alpha1, angle_attr = STORED
+    kept = EnergyTable(
+        float(dataset.attrs[angle_attr]),
+        dataset[length].to_numpy(),
+        dataset[alpha1].to_numpy(),
+        dataset[name].to_numpy(),
+    )
+
+    def compute(_model, angle: float) -> EnergyTable:
+        if not math.isclose(angle, kept.angle, rel_tol=1e-12):
+            raise ValueError(
+                f"stiffness.nc keeps the fe_energy table of {kept.angle} rad, not {angle}"
+            )
+        return kept
+
+    return EnergySource(compute)
 
 
 def table_of(model, angle: float) -> EnergyTable:

@@ -7,6 +7,7 @@ a flexible body (:mod:`gearcrack.mechanics.fillet_stiffness`), what any other ge
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -42,6 +43,17 @@ def fillet_model(
     checks here build it with :data:`THESIS_RULES`.
     """
     return fillet_stiffness.model_from_gearbox(pair, gearbox, rules)
+
+
+def with_energy(model, source) -> Any:
+    """``model`` with the FE table ``source`` if its crack rule is ``fe_energy`` (else as is).
+
+    ``source`` is a :class:`gearcrack.mechanics.crack_energy.EnergySource` or None.
+    """
+    rules = getattr(model, "rules", None)
+    if source is None or rules is None or rules.section_rule != "fe_energy":
+        return model
+    return dataclasses.replace(model, energy=source)
 
 
 def crack_rules(stiffness) -> CrackRules:

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from gearcrack.mechanics import cracked_tooth, growth, stiffness_models
+from gearcrack.mechanics import crack_energy, cracked_tooth, growth, stiffness_models
 from gearcrack.mechanics import fillet_stiffness as ff
 from gearcrack.mechanics.verification import contact_alpha1, crack_at
 from gearcrack.study.gearbox import crack_grid, gear_pair, shaft_frequency
@@ -122,10 +122,12 @@ def tooth_forces(
     signals: xr.Dataset,
     level: int,
     crack,
+    model,
 ):
     """(alpha_1, force on the cracked tooth [N]) at the samples where that tooth meshes.
 
-    The simulated mesh force of the level times the cracked pair's share of k_t.
+    The simulated mesh force of the level times the cracked pair's share of k_t, the pair's
+    stiffness by the study's ``model`` (:func:`stiffness_model`).
     """
     pair = gear_pair(gearbox)
     theta = 2 * math.pi * shaft_frequency(gearbox) * signals["time"].to_numpy()
@@ -140,12 +142,19 @@ def tooth_forces(
         "nodes": stiffness.quadrature_nodes,
         "min_section_fraction": stiffness.min_section_fraction,
     }
-    rules = stiffness_models.crack_rules(stiffness)
-    model = stiffness_models.stiffness_model(stiffness.model, pair, gearbox, rules)
     k_pair = model.pair_stiffness(alpha1, [crack], **quadrature)[0]
     force = signals["mesh_force"].isel(crack_level=level).to_numpy()[engaged]
     k_t = signals["mesh_stiffness"].isel(crack_level=level).to_numpy()[engaged]
     return alpha1, force * k_pair / k_t
+
+
+def stiffness_model(gearbox: Mapping[str, Any], stiffness: StiffnessSettings, stiffness_ds):
+    """The study's stiffness model, with the FE table its stiffness.nc keeps (``fe_energy``)."""
+    rules = stiffness_models.crack_rules(stiffness)
+    model = stiffness_models.stiffness_model(stiffness.model, gear_pair(gearbox), gearbox, rules)
+    if crack_energy.STORED[0] not in stiffness_ds:
+        return model
+    return stiffness_models.with_energy(model, crack_energy.stored_source(stiffness_ds))
 
 
 def growth_stage(
@@ -172,9 +181,12 @@ def growth_stage(
     peak_force = np.full(len(levels), np.nan)
     grows = lengths >= settings.initial_crack_length_m * (1 - 1e-9)
     k_eq = sif["k_eq"].to_numpy()
+    model = stiffness_model(gearbox, stiffness, stiffness_ds)
     for i in np.flatnonzero(grows):
         level_crack = crack_at(q1_max, float(levels[i]), angle)
-        alpha1, force = tooth_forces(gearbox, stiffness, stiffness_ds, signals, i, level_crack)
+        alpha1, force = tooth_forces(
+            gearbox, stiffness, stiffness_ds, signals, i, level_crack, model
+        )
         force = force * settings.load_factor
         k_unit = np.array(
             [np.interp(levels[i], table_levels, k_eq[:, p]) for p in range(k_eq.shape[1])]

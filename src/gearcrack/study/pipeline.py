@@ -9,7 +9,6 @@ file's content.
 
 from __future__ import annotations
 
-import dataclasses
 import logging
 import math
 from collections.abc import Callable, Mapping, Sequence
@@ -21,7 +20,7 @@ import xarray as xr
 from gearcrack.dynamics.friction_run import friction_inputs
 from gearcrack.dynamics.simulation import simulate_levels
 from gearcrack.level_dim import CRACK_LEVEL, level_dim, level_id
-from gearcrack.mechanics import fault_stiffness, faults, stiffness_models
+from gearcrack.mechanics import crack_energy, fault_stiffness, faults, stiffness_models
 from gearcrack.mechanics.stiffness import stiffness_dataset
 from gearcrack.signals import analysis, detection_table
 from gearcrack.study.gearbox import (
@@ -99,6 +98,12 @@ def stiffness_stage(
         len(samples),
         crack.cracked_tooth,
     )
+    built = stiffness_models.with_energy(
+        stiffness_models.stiffness_model(
+            model, pair, gearbox, stiffness_models.crack_rules(stiffness)
+        ),
+        energy_source() if energy_source else None,
+    )
     dataset = stiffness_dataset(
         pair,
         [level.id for level in levels],
@@ -109,13 +114,12 @@ def stiffness_stage(
         cracked_tooth=crack.cracked_tooth,
         nodes=stiffness.quadrature_nodes,
         min_section_fraction=stiffness.min_section_fraction,
-        model=_with_energy(
-            stiffness_models.stiffness_model(
-                model, pair, gearbox, stiffness_models.crack_rules(stiffness)
-            ),
-            energy_source,
-        ),
+        model=built,
     )
+    if getattr(built, "energy", None) is not None:  # keep the FE table for the later stages
+        variables, coords, attrs = crack_energy.stored_variables(built.energy)
+        dataset = dataset.assign(variables).assign_coords(coords)
+        dataset.attrs.update(attrs)
     k_t = dataset["mesh_stiffness"]
     for where in (0, -1):
         log.info(
@@ -127,14 +131,6 @@ def stiffness_stage(
             float(k_t[where].mean()),
         )
     return dataset
-
-
-def _with_energy(model, energy_source: Callable[[], Any] | None):
-    """``model`` with a new FE table source if its crack rule is ``fe_energy`` (else as is)."""
-    rules = getattr(model, "rules", None)
-    if energy_source is None or rules is None or rules.section_rule != "fe_energy":
-        return model
-    return dataclasses.replace(model, energy=energy_source())
 
 
 def fault_stiffness_stage(
