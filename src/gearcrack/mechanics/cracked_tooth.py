@@ -351,8 +351,7 @@ def energy_table(model: FilletModel, angle: float) -> crack_energy.EnergyTable:
     """
     pair = model.pair
     lengths = crack_energy.table_lengths(model, angle)
-    positions = np.linspace(0, 1, crack_energy.TABLE_POSITIONS)
-    alpha1 = pair.alpha1_start + positions * (pair.alpha1_end - pair.alpha1_start)
+    alpha1 = pair.alpha1_along_path(np.linspace(0, 1, crack_energy.TABLE_POSITIONS))
     spacing = crack_energy.ELEMENT_SIZE_MODULES * pair.module
     k_i, k_ii = sif_table(
         model, lengths, alpha1, angle, spacing=spacing, plane="stress", backup_ratio=None

@@ -160,6 +160,10 @@ class GearPair:
         """Pinion alpha_1 where a tooth leaves contact (at its own tip), angle PO1N of eq 3.32."""
         return self.tip_roll_length_pinion / self.base_radius_pinion - self.alpha2_pinion
 
+    def alpha1_along_path(self, positions: np.ndarray) -> np.ndarray:
+        """Pinion alpha_1 at fractions 0-1 (start to end) of one tooth's path of contact [rad]."""
+        return self.alpha1_start + np.asarray(positions) * (self.alpha1_end - self.alpha1_start)
+
     @property
     def double_pair_angle(self) -> float:
         """Double-tooth-pair duration theta_d by Tian's eqs 3.23-3.24 [rad].

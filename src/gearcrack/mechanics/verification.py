@@ -81,7 +81,7 @@ ISO_FIELDS = (
 
 def contact_alpha1(pair: GearPair, positions: np.ndarray) -> np.ndarray:
     """Pinion alpha_1 at fractions 0-1 of the single tooth's path of contact [rad]."""
-    return pair.alpha1_start + np.asarray(positions) * (pair.alpha1_end - pair.alpha1_start)
+    return pair.alpha1_along_path(positions)
 
 
 def crack_at(q1_max: float, percent: float, angle: float) -> Crack:

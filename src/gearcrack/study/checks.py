@@ -69,16 +69,8 @@ def study_problems(study: Study) -> tuple[list[str], list[str]]:
 
 
 def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> list[str]:
-    """Errors if the ``fe_energy`` crack rule lacks its finite elements or its table's range.
-
-    A study of another fault kind uses the rules for its healthy beams only: nothing to check.
-    """
-    stiffness = study.settings.stiffness
-    if (
-        stiffness.model == "thesis"
-        or stiffness.crack_section_rule != "fe_energy"
-        or active_fault(study.settings.fault)
-    ):
+    """Errors if the ``fe_energy`` crack rule lacks its finite elements or its table's range."""
+    if not study.settings.computes_fe_table:
         return []
     missing = [name for name in crack_energy.FE_PACKAGES if find_spec(name) is None]
     if missing:
@@ -90,10 +82,7 @@ def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> lis
     model = stiffness_models.fillet_model(study.pair, study.gearbox, stiffness_models.THESIS_RULES)
     angle = math.radians(study.settings.crack.angle_deg)
     end = crack_energy.end_length(model, angle)
-    q1_max = model.q1_max(angle)
-    lengths = {"crack.q2_max_fraction": max(c.crack.q1 + c.crack.q2 for c in study.levels)}
-    for i, (q1, q2) in enumerate(study.settings.crack.sample_cracks_m):
-        lengths[f"crack.sample_cracks_m[{i}]"] = q1 if q2 == 0 else q1_max + q2
+    lengths = {key: crack.q1 + crack.q2 for key, crack in _study_cracks(study, angle).items()}
     return [
         f"{key}: a crack of {length * 1e3:.2f} mm leaves less than "
         f"{100 * crack_energy.END_LIGAMENT:g} % of the tooth's width beyond its tip, past the "
@@ -101,6 +90,19 @@ def _fe_energy_problems(study: Study, find_spec=importlib.util.find_spec) -> lis
         for key, length in lengths.items()
         if length > end
     ]
+
+
+def _study_cracks(study: Study, angle: float) -> dict[str, Crack]:
+    """The study's largest crack level and its sample cracks, by the key each comes from."""
+    pair, model = study.pair, study.settings.stiffness.model
+    q1_max = stiffness_models.q1_max(pair, study.gearbox, model, angle)
+    samples = {
+        f"crack.sample_cracks_m[{i}]": crack_from_length(
+            pair, q1 if q2 == 0 else q1_max + q2, angle, q1_max
+        )
+        for i, (q1, q2) in enumerate(study.settings.crack.sample_cracks_m)
+    }
+    return {"crack.q2_max_fraction": study.levels[-1].crack, **samples}
 
 
 def _friction_problems(study: Study) -> list[str]:
@@ -168,15 +170,7 @@ def _crack_problems(study: Study) -> tuple[list[str], list[str]]:
                 "cracked section h_x - h_c2 (eq 3.43) vanishes everywhere and the tooth is "
                 "severed, beyond what the crack model describes"
             )
-    samples = {
-        f"crack.sample_cracks_m[{i}]": crack_from_length(
-            pair, q1 if q2 == 0 else q1_max + q2, angle, q1_max
-        )
-        for i, (q1, q2) in enumerate(crack.sample_cracks_m)
-    }
-    errors += stiffness_models.crack_problems(
-        pair, gearbox, model, {"crack.q2_max_fraction": study.levels[-1].crack, **samples}
-    )
+    errors += stiffness_models.crack_problems(pair, gearbox, model, _study_cracks(study, angle))
     warnings += stiffness_models.cautions(
         pair, gearbox, model, study.settings.stiffness.quadrature_nodes
     )

@@ -85,8 +85,7 @@ def study_size(study: Study) -> StudySize:
         realizations=noise.realizations,
         also_analyse=len(settings.also_analyse),
         signal_variables=len(signal_variables(friction=settings.dynamics.friction.active)),
-        fe_table=settings.stiffness.model == "fillet_foundation"
-        and settings.stiffness.crack_section_rule == "fe_energy",
+        fe_table=settings.computes_fe_table,
     )
 
 

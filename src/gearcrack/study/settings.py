@@ -345,6 +345,20 @@ class StudySettings:
     validation: ValidationSettings
     growth: GrowthSettings
 
+    @property
+    def computes_fe_table(self) -> bool:
+        """Whether the stiffness job computes the ``fe_energy`` rule's FE table.
+
+        ``fillet_foundation`` with that rule on a crack; a study of another fault kind uses
+        the rules for its healthy beams only.
+        """
+        stiffness = self.stiffness
+        return (
+            stiffness.model == "fillet_foundation"
+            and stiffness.crack_section_rule == "fe_energy"
+            and not active_fault(self.fault)
+        )
+
     def sections_json(self, gearbox: Mapping[str, Any], names: typing.Iterable[str]) -> dict:
         """The sections ``names`` as JSON (``gearbox``: the file's content): a stage's params.
 
